@@ -16,7 +16,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../examples/pipeline/stage_runner.hpp"
+#include "../stages/pipeline/stage_runner.hpp"
 
 int main(int argc, char** argv) {
   using namespace roadvib;

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "lamb_error.hpp"
-#include "roadvib/ground/point_load.hpp"
+#include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
 using namespace roadvib;
@@ -56,7 +56,7 @@ int run_one(const std::string& spec) {
     for (std::size_t k = 0; k < receivers.size(); ++k) vz.push_back(r.recorder.series(k, 5)), vr.push_back(r.recorder.series(k, 4));
     t0 = r.input.t0_s, dt = r.dt_s, per_step = r.stepping_s / double(r.n_steps), dofs = long(r.n_dofs), rss = r.peak_rss_mb;
   } else {
-    ground::PointLoadCase c;
+    hemisphere::PointLoadCase c;
     c.layers = {{0, soil}};
     c.receiver_distances_m = receivers;
     c.duration_s = duration;
@@ -66,7 +66,7 @@ int run_one(const std::string& spec) {
     if (method.find("lumped") != std::string::npos) c.explicit_mass = "lumped";
     c.radius_m = 40;
     c.progress = false;
-    const auto r = ground::run_point_load(c, log);
+    const auto r = hemisphere::run_point_load(c, log);
     t = r.recorder.t_s();
     for (std::size_t k = 0; k < receivers.size(); ++k) vz.push_back(r.recorder.series(k, 5)), vr.push_back(r.recorder.series(k, 4));
     t0 = r.input.t0_s, dt = r.dt_s, per_step = r.stepping_s / double(r.n_steps), dofs = r.n_dofs;

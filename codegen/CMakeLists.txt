@@ -2,7 +2,7 @@
 # link it; the generated models do not (they only need runtime/include/roadvib/vehicle/multibody_model.hpp).
 add_library(roadvib_codegen STATIC
   src/model.cpp src/derive.cpp src/printer.cpp src/emit.cpp src/main.cpp
-  src/fem/element_def.cpp src/fem/quadrature.cpp src/fem/kernel_emit.cpp src/fem/generate.cpp)
+  src/elements/element_def.cpp src/elements/quadrature.cpp src/elements/kernel_emit.cpp src/elements/generate.cpp)
 target_include_directories(roadvib_codegen PUBLIC include)
 target_link_libraries(roadvib_codegen PUBLIC PkgConfig::GINAC PRIVATE roadvib_common CLI11::CLI11)
 target_compile_definitions(roadvib_codegen PUBLIC ROADVIB_VERSION="${ROADVIB_VERSION}")

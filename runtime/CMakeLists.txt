@@ -33,7 +33,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 roadvib_runtime_layer(roadvib_sem sem roadvib_fem OpenMP::OpenMP_CXX)
 # Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode (issue 4).
 if(ROADVIB_BUILD_MESHER)
-  roadvib_runtime_layer(roadvib_ground ground roadvib_fem roadvib_fem_kernels roadvib_mesher)
+  roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_element_kernels roadvib_mesher)
 endif()
 # Post-processing of receiver histories (issue 6, item 3): filters, PPV, spectra (FFTW), DIN 4150 values.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -24,7 +24,7 @@
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/options.hpp"
 #include "roadvib/common/output_dir.hpp"
-#include "roadvib/ground/point_load.hpp"
+#include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
 namespace {
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
 
     // Validate everything before the output directory is created.
     sem::PointLoadBoxCase bc;
-    ground::PointLoadCase hc;
+    hemisphere::PointLoadCase hc;
     if (o.mesh == "box") {
       bc.layers = layers;
       bc.f0_hz = o.f0, bc.t0_s = o.t0, bc.force_N = o.force, bc.receiver_distances_m = distances;
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
       require(o.scheme == "implicit" || o.scheme == "explicit", "--scheme", "must be implicit or explicit");
       hc.scheme = o.scheme;
       hc.explicit_mass = o.explicit_mass;
-      hc = ground::resolved(hc);
+      hc = hemisphere::resolved(hc);
       o.order = hc.order;
     }
     OutputDir dir(o.out);
@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
       }
       t0 = res.input.t0_s;
     } else {
-      const auto res = ground::run_point_load(hc, std::cout);
+      const auto res = hemisphere::run_point_load(hc, std::cout);
       table = res.recorder.table();
       t = res.recorder.t_s();
       for (std::size_t r = 0; r < res.recorder.receivers().size(); ++r) {

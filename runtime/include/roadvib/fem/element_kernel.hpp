@@ -1,5 +1,5 @@
-// The contract between the generated finite element kernels (fem/kernels.cpp -> library
-// roadvib_fem_kernels, see cmake/RoadvibFemKernels.cmake) and the ground step. No GiNaC here.
+// The contract between the generated finite element kernels (elements/kernels.cpp -> library
+// roadvib_element_kernels, see cmake/RoadvibElementKernels.cmake) and the ground step. No GiNaC here.
 //
 // Reference elements and node orders are VTK's (mesher/include/roadvib/mesh/ground_mesh.hpp):
 //   tet4, tet10   xi in the unit simplex, corners (0,0,0) (1,0,0) (0,1,0) (0,0,1), tet10 mid-edges 01 12 02 03 13 23;
@@ -69,7 +69,7 @@ struct ElementKernel {
   double (*area)(const double* X);
 };
 
-/// The generated kernel of a shape (defined in the generated library roadvib_fem_kernels).
+/// The generated kernel of a shape (defined in the generated library roadvib_element_kernels).
 const ElementKernel& element_kernel(Shape s);
 
 }  // namespace roadvib::fem
