@@ -16,7 +16,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "../stages/pipeline/stage_runner.hpp"
+#include "stage_runner.hpp"
 
 int main(int argc, char** argv) {
   using namespace roadvib;

@@ -1,7 +1,7 @@
 # roadvib_common: errors, staged output directories, CSV, progress line, PNG plots.
 add_library(roadvib_common STATIC
-  src/error.cpp src/output_dir.cpp src/csv.cpp src/progress.cpp src/plot.cpp src/options.cpp src/vtk_series.cpp)
+  src/error.cpp src/output_dir.cpp src/csv.cpp src/progress.cpp src/plot.cpp src/schema.cpp src/program.cpp src/vtk_series.cpp)
 target_include_directories(roadvib_common PUBLIC include)
 target_compile_definitions(roadvib_common PUBLIC ROADVIB_VERSION="${ROADVIB_VERSION}")
 roadvib_warnings(roadvib_common)
-target_link_libraries(roadvib_common PUBLIC CLI11::CLI11 PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(roadvib_common PUBLIC CLI11::CLI11 fmt::fmt PRIVATE tomlplusplus::tomlplusplus)

@@ -1,168 +1,22 @@
-// postprocess: the post-processing stage of roadvib on its own (issue 6, item 3). Reads the ground
-// step's receivers.csv (t_s, then NAME_ux_m ... NAME_vx_m_s, NAME_vy_m_s, NAME_vz_m_s ... per receiver),
-// high-passes the FEM velocities (zero-phase Butterworth, paper section 4), and writes PPV per component
-// and vector sum with the dominant frequency and DIN 4150-2 KB_Fmax (ppv.csv), the filtered velocities,
-// amplitude spectra, one-third-octave levels re 1e-9 m/s, and plots: PPV against distance beside the
-// DIN 4150-3 guideline values (which are for foundations; the PPV here is free field).
+// postprocess: the post-processing stage of roadvib on its own. Reads the ground step's receivers.csv (t_s,
+// then NAME_ux_m ... NAME_vx_m_s, NAME_vy_m_s, NAME_vz_m_s ... per receiver), high-passes the FEM velocities
+// (zero-phase Butterworth, paper section 4), and writes PPV per component and vector sum with the dominant
+// frequency and DIN 4150-2 KB_Fmax (ppv.csv), the filtered velocities, amplitude spectra, one-third-octave
+// levels re 1e-9 m/s, and plots: PPV against distance beside the DIN 4150-3 guideline values (which are for
+// foundations; the PPV here is free field). The stage itself (schema and run) is stages/post.
 //
 //   $ ./build/default/examples/postprocess --receivers results/lamb/receivers.csv --out results/post
-#include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <fmt/format.h>
-#include <fstream>
-#include <sstream>
-
-#include "roadvib/common/csv.hpp"
-#include "roadvib/common/error.hpp"
-#include "roadvib/common/options.hpp"
-#include "roadvib/common/output_dir.hpp"
-#include "roadvib/common/plot.hpp"
-#include "roadvib/post/din4150.hpp"
-#include "roadvib/post/receivers.hpp"
-#include "roadvib/post/spectrum.hpp"
-#include "roadvib/post/tables.hpp"
-
-using namespace roadvib;
-using namespace roadvib::post;
-
-namespace {
-
-/// --distances-m: "auto" (from names dNm / rNm) or one comma-separated value per receiver.
-void apply_distances(PostResult& r, const std::string& spec) {
-  if (spec == "auto") return;
-  std::vector<double> d;
-  std::stringstream ss(spec);
-  for (std::string part; std::getline(ss, part, ',');) {
-    try {
-      std::size_t used = 0;
-      d.push_back(std::stod(part, &used));
-      if (part.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw InputError("--distances-m", "not a number: '" + part + "'");
-    }
-  }
-  if (d.size() != r.receivers.size())
-    throw InputError("--distances-m", fmt::format("needs {} values (one per receiver) or 'auto', got {}",
-                                                  r.receivers.size(), d.size()));
-  for (std::size_t i = 0; i < d.size(); ++i) r.receivers[i].distance_m = d[i];
-}
-
-void plot_ppv(const std::filesystem::path& png, const PostResult& r) {
-  bool dist = true;
-  for (const auto& rr : r.receivers) dist = dist && rr.distance_m.has_value();
-  PlotPanel p{"PPV of the high-passed velocity; DIN 4150-3 Table 1 at each receiver's dominant frequency",
-              dist ? "distance from the wheel path [m]" : "receiver (column order)", "PPV [mm/s]", {}, false, true};
-  const char* names[4] = {"free-field PPV x", "free-field PPV y", "free-field PPV z", "free-field PPV vector sum"};
-  for (int c = 0; c < 4; ++c) {
-    PlotSeries s{names[c], {}, {}};
-    for (std::size_t i = 0; i < r.receivers.size(); ++i) {
-      const auto& rr = r.receivers[i];
-      const double v = c < 3 ? rr.ppv_mm_s[c] : rr.ppv_vector_mm_s;
-      if (v > 0) s.x.push_back(dist ? *rr.distance_m : static_cast<double>(i)), s.y.push_back(v);
-    }
-    if (!s.x.empty()) p.series.push_back(s);  // log axis: a component that is zero everywhere is left out
-  }
-  for (auto cls : {BuildingClass::commercial, BuildingClass::dwellings, BuildingClass::sensitive}) {
-    PlotSeries s{"DIN 4150-3 guideline (at foundations), " + building_class_name(cls), {}, {}};
-    for (std::size_t i = 0; i < r.receivers.size(); ++i) {
-      const double g = guideline_mm_s(cls, r.receivers[i].dominant_frequency_hz);
-      if (std::isfinite(g)) s.x.push_back(dist ? *r.receivers[i].distance_m : static_cast<double>(i)), s.y.push_back(g);
-    }
-    if (!s.x.empty()) p.series.push_back(s);
-  }
-  plot_png(png, "PPV against distance: guideline (at foundations) beside free-field PPV", {p}, 1100, 500);
-}
-
-/// Time histories and spectra of one receiver (the layout of the paper's Fig. 6).
-void plot_receiver(const std::filesystem::path& png, const PostResult& r, const ReceiverResult& rr) {
-  PlotPanel th{"velocity (high-passed)", "t [s]", "v [mm/s]", {}, false, false};
-  PlotPanel sp{"amplitude spectrum", "f [Hz]", "|V(f)| [mm/s]", {}, false, false};
-  const char* axis[3] = {"x", "y", "z"};
-  for (int c = 0; c < 3; ++c) {
-    PlotSeries s{fmt::format("v{}", axis[c]), r.t_s, rr.v_m_s[c]};
-    for (double& v : s.y) v *= 1e3;
-    th.series.push_back(s);
-    const Spectrum f = amplitude_spectrum(rr.v_m_s[c], r.fs_hz);
-    PlotSeries q{fmt::format("v{}", axis[c]), {}, {}};
-    const double f_hi = std::min(0.5 * r.fs_hz, 100.0);
-    for (std::size_t k = 0; k < f.f_hz.size() && f.f_hz[k] <= f_hi; ++k)
-      q.x.push_back(f.f_hz[k]), q.y.push_back(1e3 * f.amplitude[k]);
-    sp.series.push_back(q);
-  }
-  plot_png(png, "receiver " + rr.name + " (free field)", {th, sp});
-}
-
-}  // namespace
+#include "post_stage.hpp"
+#include "roadvib/common/program.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"roadvib postprocess: receiver histories (the ground step's receivers.csv) -> high-passed velocities,\n"
-               "PPV per component and vector sum with the dominant frequency, DIN 4150-2 KB_Fmax, amplitude spectra,\n"
-               "one-third-octave levels (re 1e-9 m/s) and plots with DIN 4150-3 guideline values beside the free-field PPV."};
-  std::string receivers, out_dir, case_file, distances = "auto";
-  PostOptions po;
-  bool pad_pow2 = false;
-  OptionSet opts(app);
-  app.add_option("--case", case_file, "TOML case file (keys = option names in snake_case)");
-  opts.add("receivers", receivers, "receiver histories CSV (t_s, NAME_vx_m_s, NAME_vy_m_s, NAME_vz_m_s, ...)");
-  opts.add("out", out_dir, "output directory");
-  opts.add("highpass_hz", po.highpass_hz, "high-pass corner (zero-phase Butterworth, -3 dB after both passes), Hz; 0: none");
-  opts.add("highpass_order", po.highpass_order, "high-pass order of each pass (1..16)");
-  opts.add("lowpass_hz", po.lowpass_hz, "optional low-pass corner, Hz; 0: none");
-  opts.add("lowpass_order", po.lowpass_order, "low-pass order of each pass (1..16)");
-  opts.add("distances_m", distances, "'auto' (from names dNm / rNm) or one distance per receiver, comma-separated, m");
-  opts.add("pad_pow2", pad_pow2, "zero-pad the spectra to a power of two");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  }
-  try {
-    if (!case_file.empty()) opts.apply_toml(case_file);
-    if (receivers.empty()) throw InputError("--receivers", "required (the receiver histories CSV)");
-    if (out_dir.empty()) throw InputError("--out", "required (the output directory)");
-    // Everything is read and computed before the output directory exists: bad input leaves nothing.
-    const Table t = read_csv(receivers);
-    po.file = receivers;
-    PostResult r = process_receivers(t, po);
-    apply_distances(r, distances);
-    const Table vel = velocity_table(r), spec = spectra_table(r, pad_pow2), oct = third_octave_table(r);
-
-    OutputDir out(out_dir);
-    write_ppv_csv(out.file("ppv.csv"), r);
-    write_csv(out.file("velocity_filtered.csv"), vel);
-    write_csv(out.file("spectra.csv"), spec);
-    write_csv(out.file("third_octave.csv"), oct);
-    std::ofstream(out.file("resolved_case.toml")) << "# roadvib postprocess: the resolved case\n" << opts.to_toml();
-    plot_ppv(out.file("ppv_vs_distance.png"), r);
-    // The receiver nearest to 8 m (the paper's Fig. 6), else the first.
-    const ReceiverResult* show = &r.receivers.front();
-    for (const auto& rr : r.receivers)
-      if (rr.distance_m && (!show->distance_m || std::abs(*rr.distance_m - 8) < std::abs(*show->distance_m - 8))) show = &rr;
-    plot_receiver(out.file("velocity_" + show->name + ".png"), r, *show);
-    out.commit();
-
-    std::printf("%-10s %10s %10s %10s %10s %10s %8s %10s %8s\n", "receiver", "dist_m", "ppv_x", "ppv_y", "ppv_z",
-                "ppv_vec", "t_pk_s", "f_dom_Hz", "KB_Fmax");
-    for (const auto& rr : r.receivers)
-      std::printf("%-10s %10s %10.4g %10.4g %10.4g %10.4g %8.4f %10.4g %8.4g\n", rr.name.c_str(),
-                  rr.distance_m ? fmt::format("{:g}", *rr.distance_m).c_str() : "-", rr.ppv_mm_s[0], rr.ppv_mm_s[1],
-                  rr.ppv_mm_s[2], rr.ppv_vector_mm_s, rr.t_peak_s, rr.dominant_frequency_hz, rr.kb_fmax);
-    for (const auto& w : r.warnings) std::printf("warning: %s\n", w.c_str());
-    std::printf("PPV in mm/s (free field; DIN 4150-3 values apply at foundations), high-pass %g Hz order %d\n",
-                po.highpass_hz, po.highpass_order);
-    std::printf("wrote %s (+ velocity_filtered.csv, spectra.csv, third_octave.csv, ppv_vs_distance.png, velocity_%s.png)\n",
-                out.final_path("ppv.csv").c_str(), show->name.c_str());
-    return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  using namespace roadvib;
+  stages::PostCase c;
+  Schema schema("postprocess", "post");
+  stages::post_schema(schema, c);
+  return stage_main("postprocess",
+                    "roadvib postprocess: receiver histories (the ground step's receivers.csv) -> high-passed velocities,\n"
+                    "PPV per component and vector sum with the dominant frequency, DIN 4150-2 KB_Fmax, amplitude spectra,\n"
+                    "one-third-octave levels (re 1e-9 m/s) and plots with DIN 4150-3 guideline values beside the free-field PPV.",
+                    argc, argv, schema, {}, [&] { return stages::run_post_stage(c), 0; });
 }

@@ -146,11 +146,9 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    const auto bin = executable_dir();
-    for (const char* exe : {"truck_over_bump", "ground_response", "postprocess"})
-      require(std::filesystem::exists(bin / exe), exe, "not found beside sensitivity in " + bin.string());
-    check_case(base, bin);
-    for (const auto& p : plan) check_case(p.rc, bin);
+
+    check_case(base);
+    for (const auto& p : plan) check_case(p.rc);
     auto dir = open_output(base);
     const double fmax = std::stod(base.text("ground.fmax_hz"));
     std::printf("sensitivity: %zu scenarios; ground resolved to %g Hz%s: PPV and spectra above %g Hz are not resolved. "
@@ -159,7 +157,6 @@ int main(int argc, char** argv) {
     const auto log = dir->file("pipeline.log");
     std::printf("log: %s\n", dir->final_path("pipeline.log").c_str());
     std::vector<PipelineResult> res;
-    std::vector<StageDirs> sdirs;
     json warnings = json::array();
     for (std::size_t i = 0; i < plan.size(); ++i) {
       const auto& p = plan[i];
@@ -167,11 +164,9 @@ int main(int argc, char** argv) {
                   p.speed_km_h);
       std::fflush(stdout);
       const StageDirs d{dir->file(p.name + "/vehicle"), dir->file(p.name + "/ground"), dir->file(p.name + "/post")};
-      res.push_back(run_pipeline(p.rc, d, bin, log, "  "));
-      sdirs.push_back(d);
-      const auto rcase = resolve_case(p.rc, "sensitivity (scenario " + p.name + ")", d);
+      res.push_back(run_pipeline(p.rc, d, log, "  "));
+      const auto rcase = resolve_case(p.rc, "sensitivity (scenario " + p.name + ")", *res.back().cases);
       std::ofstream(dir->file(p.name + "/resolved_case.toml")) << rcase.toml;
-      for (const auto& w : rcase.warnings) res.back().warnings.push_back("case: " + w);
       std::printf("  scenario %zu/%zu %s done: %.1f s (cpu %.1f s), peak %.0f MB\n", i + 1, plan.size(), p.name.c_str(),
                   res.back().seconds(), res.back().cpu_seconds(), res.back().peak_memory_mb());
     }
@@ -258,7 +253,7 @@ int main(int argc, char** argv) {
       for (const auto& st : settings())
         if (st.section == "obstacle") no_fill.insert(st.id());
     }
-    const auto rbase = resolve_case(base, "sensitivity", sdirs[fill], no_fill, &ran);
+    const auto rbase = resolve_case(base, "sensitivity", *res[fill].cases, no_fill, &ran);
     std::ofstream(dir->file("resolved_case.toml")) << rbase.toml;
     const std::string staging = dir->file("pipeline.log").parent_path().string();
     dir->commit();

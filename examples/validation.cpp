@@ -1,12 +1,12 @@
-// validation: the two-step pipeline end to end on the paper's validation case (issue 6): the truck at
+// validation: the two-step pipeline end to end on the paper's validation case: the truck at
 // 30 km/h over the 1.7 m x 54 mm trapezoidal plateau (vehicle step) -> contact forces -> the layered road
 // and soil (ground step) -> receivers every metre from 0 to 24 m -> post-processing (PPV, spectra, DIN 4150).
 //
-// Sample runs (quick default: ground resolution 15 Hz, a few minutes on 2 cores; --full: the paper's 50 Hz):
+// Sample runs (quick default: ground resolution 15 Hz; --full: the paper's 50 Hz):
 //   ./build/default/examples/validation --out results/validation
 //   ./build/default/examples/validation --case examples/cases/validation.toml --speed-kmh 60 --out results/v60
-// The whole-run case (--case, run_case.hpp) is translated into the options of the three stage programs; the
-// command line overrides it. Each stage can be re-run alone on the previous stage's files:
+// The whole-run case (--case, run_case.hpp) sets the typed cases of the three stages, which run here in turn
+// (stages/); the command line overrides the case. Each stage can be re-run alone on the previous stage's files:
 //   DIR/vehicle (truck_over_bump) -> DIR/ground (ground_response --case DIR/ground/case.toml)
 //   -> DIR/post (postprocess --receivers DIR/ground/receivers.csv); each folder holds its resolved case.
 // DIR/resolved_case.toml: the whole-run case with every default filled in (--case on it reproduces the run).
@@ -47,10 +47,7 @@ int main(int argc, char** argv) {
       print_dry_run(rc, "");
       return 0;
     }
-    const auto bin = executable_dir();
-    for (const char* exe : {"truck_over_bump", "ground_response", "postprocess"})
-      require(std::filesystem::exists(bin / exe), exe, "not found beside validation in " + bin.string());
-    check_case(rc, bin);  // before anything is written
+    check_case(rc);  // before anything is written
     auto dir = open_output(rc);
     const StageDirs dirs{dir->file("vehicle"), dir->file("ground"), dir->file("post")};
     const double fmax = std::stod(rc.text("ground.fmax_hz"));
@@ -60,8 +57,8 @@ int main(int argc, char** argv) {
                 fmax < 50 ? " (quick; --full for the paper's 50 Hz)" : "");
     const auto log = dir->file("pipeline.log");
     std::printf("log: %s\n", dir->final_path("pipeline.log").c_str());
-    const PipelineResult r = run_pipeline(rc, dirs, bin, log, "");
-    const ResolvedCase resolved = resolve_case(rc, "validation", dirs);
+    const PipelineResult r = run_pipeline(rc, dirs, log, "");
+    const ResolvedCase resolved = resolve_case(rc, "validation", *r.cases);
 
     json s;
     s["case"] = rc.file.empty() ? json(nullptr) : json(rc.file);
@@ -81,9 +78,9 @@ int main(int argc, char** argv) {
     secs["cpu_total"] = r.cpu_seconds();
     s["seconds"] = secs;
     s["peak_memory_mb"] = mem;
-    json warnings = r.warnings;
-    for (const auto& w : resolved.warnings) warnings.push_back("case: " + w);
-    s["warnings"] = warnings;
+    s["peak_memory_note"] = "the stages run in one process: each stage's own peak resident size (the kernel's "
+                            "high-water mark reset before it); total: the largest";
+    s["warnings"] = r.warnings;
     std::ofstream(dir->file("summary.json")) << s.dump(2) << "\n";
     std::ofstream(dir->file("resolved_case.toml")) << resolved.toml;
     const std::string staging = dirs.vehicle.parent_path().string();

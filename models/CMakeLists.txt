@@ -10,3 +10,10 @@ if(TARGET roadvib_codegen)
     endif()
   endforeach()
 endif()
+
+# The model registry links every generated model (truck_over_bump --model NAME).
+add_library(roadvib_model_registry STATIC ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp)
+target_include_directories(roadvib_model_registry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roadvib_model_registry PUBLIC roadvib_model_pendulum roadvib_model_quarter_car
+  roadvib_model_truck_2d roadvib_model_truck_3axle_2d roadvib_common roadvib_vehicle_api)
+roadvib_warnings(roadvib_model_registry)

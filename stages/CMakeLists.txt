@@ -1,11 +1,20 @@
-# The stages as libraries: each stage's typed case, its schema and its run function; the stage programs in
-# examples/ and the whole-run pipeline call them. roadvib_pipeline: the whole-run case (validation, sensitivity).
+# The stages as libraries, each its typed case, its schema and its run function: roadvib_stage_vehicle,
+# roadvib_stage_ground (the spectral-element box route), roadvib_stage_post. The stage programs in examples/
+# are thin wrappers over them; roadvib_pipeline (the whole-run case: validation, sensitivity) calls them in
+# one process.
+find_package(nlohmann_json REQUIRED)
+function(roadvib_stage_library name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  target_link_libraries(${name} PUBLIC roadvib_common fmt::fmt nlohmann_json::nlohmann_json ${ARGN})
+  roadvib_warnings(${name})
+endfunction()
+
+roadvib_stage_library(roadvib_stage_vehicle vehicle roadvib_vehicle roadvib_model_registry)
+roadvib_stage_library(roadvib_stage_post post roadvib_post)
 if(TARGET roadvib_sem)
-  find_package(nlohmann_json REQUIRED)
-  file(GLOB pipeline_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp)
-  add_library(roadvib_pipeline STATIC ${pipeline_srcs})
-  target_include_directories(roadvib_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pipeline)
-  target_link_libraries(roadvib_pipeline PUBLIC roadvib_common roadvib_post CLI11::CLI11 fmt::fmt
-                        nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus)
-  roadvib_warnings(roadvib_pipeline)
+  roadvib_stage_library(roadvib_stage_ground ground roadvib_sem)
+  roadvib_stage_library(roadvib_pipeline pipeline roadvib_stage_vehicle roadvib_stage_ground roadvib_stage_post)
+  target_link_libraries(roadvib_pipeline PRIVATE tomlplusplus::tomlplusplus)
 endif()

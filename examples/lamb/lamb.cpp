@@ -22,7 +22,7 @@
 #include "lamb_error.hpp"
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
-#include "roadvib/common/options.hpp"
+#include "roadvib/common/schema.hpp"
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
                "prints the error against the closed form of Lamb's problem (homogeneous undamped runs)."};
   Options o;
   std::string case_file;
-  OptionSet opts(app);
+  Schema opts("lamb", "lamb");
   app.add_option("--case", case_file, "TOML case file (keys = option names in snake_case)");
   opts.add("out", o.out, "output directory (required)");
   opts.add("cs_m_s", o.cs, "shear wave speed of the homogeneous half-space, m/s");
@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
   opts.add("explicit_mass", o.explicit_mass, "hemisphere, explicit: auto (consistent for tet10, lumped for tet4) | lumped | consistent");
   opts.add("snapshot_every", o.snapshot_every, "box: VTU snapshot every N steps into DIR/snapshots + DIR/<part>.pvd (0: none)");
   opts.add("snapshot_part", o.snapshot_part, "box: surface | volume");
+  opts.add_to(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!case_file.empty()) opts.apply_toml(case_file);
+    opts.apply_command_line();
     require(!o.out.empty(), "--out", "an output directory is required");
     require(o.mesh == "box" || o.mesh == "hemisphere", "--mesh", "must be box or hemisphere, got '" + o.mesh + "'");
     require(o.symmetry == "quarter" || o.symmetry == "none", "--symmetry", "must be quarter or none");

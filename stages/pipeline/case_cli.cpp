@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "roadvib/common/error.hpp"
-#include "stage_args.hpp"
+#include "stage_cases.hpp"
 
 namespace roadvib::pipeline {
 
@@ -34,7 +34,7 @@ CaseCli::CaseCli(CLI::App& app) {
   app.add_option("--param", params_, "vehicle model parameter NAME=VALUE (case [vehicle.parameters]; repeatable)");
   app.add_option("--set", sets_, "any case key SECTION.KEY=VALUE, e.g. --set ground.depth_m=12 (repeatable)");
   app.add_option("--ground-option", ground_extra_,
-                 "extra raw option for ground_response, e.g. --ground-option=--depth-m=12 (repeatable)");
+                 "any ground_response option, e.g. --ground-option=--depth-m=12 (repeatable)");
   app.add_flag("--full", full, "the paper's ground resolution (50 Hz): long");
   app.add_flag("--dry-run", dry_run, "print the stage command lines and exit (nothing is run or written)");
 }
@@ -74,15 +74,15 @@ RunCase CaseCli::load() const {
 }
 
 void print_dry_run(const RunCase& rc, const std::string& label) {
-  const StageArgs a = stage_args(rc, {"DIR/vehicle", "DIR/ground", "DIR/post"});
-  auto line = [&](const char* exe, const std::vector<std::string>& args) {
+  const auto c = stage_cases(rc, {"DIR/vehicle", "DIR/ground", "DIR/post"});
+  auto line = [&](const char* exe, const Schema& s) {
     std::printf("%s%s", label.c_str(), exe);
-    for (const auto& x : args) std::printf(" %s", x.c_str());
+    for (const auto& x : s.command_line()) std::printf(" %s", x.c_str());
     std::printf("\n");
   };
-  if (a.run_vehicle) line("truck_over_bump", a.vehicle);
-  line("ground_response", a.ground);
-  line("postprocess", a.post);
+  if (c->run_vehicle) line("truck_over_bump", c->vehicle_schema);
+  line("ground_response", c->ground_schema);
+  line("postprocess", c->post_schema);
 }
 
 }  // namespace roadvib::pipeline

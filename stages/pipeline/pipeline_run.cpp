@@ -1,4 +1,4 @@
-// run_pipeline: the three stage programs as child processes, and their results read back.
+// run_pipeline: the three stages called in turn, and their results read back from their files.
 #include "pipeline_run.hpp"
 
 #include <algorithm>
@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/post/din4150.hpp"
@@ -65,46 +64,33 @@ double PipelineResult::peak_memory_mb() const {
   return m;
 }
 
-PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::path& bin, const fs::path& log,
-                            const std::string& label) {
-  const StageArgs a = stage_args(rc, dirs);
+PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::path& log, const std::string& label) {
   PipelineResult res;
-  const int n = a.run_vehicle ? 3 : 2;
-  auto stage = [&](const std::string& name, const std::vector<std::string>& args) {
-    std::printf("%sstage %zu/%d: %s ...", label.c_str(), res.stages.size() + 1, n, name.c_str());
+  res.cases = stage_cases(rc, dirs);
+  const StageCases& c = *res.cases;
+  const int n = c.run_vehicle ? 3 : 2;
+  auto stage = [&](const std::string& name, const std::function<void()>& body) {
+    const std::string progress = fmt::format("{}stage {}/{}: {} ...", label, res.stages.size() + 1, n, name);
+    std::printf("%s", progress.c_str());
     std::fflush(stdout);
-    const bool tty = isatty(1);
-    auto r = run_stage(name, bin / name, args, log, [&](double t) {
-      if (!tty) return;
-      std::printf("\r%sstage %zu/%d: %s ... %.0f s", label.c_str(), res.stages.size() + 1, n, name.c_str(), t);
-      std::fflush(stdout);
-    });
-    if (tty) std::printf("\r%sstage %zu/%d: %s ...", label.c_str(), res.stages.size() + 1, n, name.c_str());
-    std::printf(" %.1f s, peak %.0f MB%s\n", r.seconds, r.peak_memory_mb,
-                r.exit_code ? fmt::format(", FAILED (exit {})", r.exit_code).c_str() : "");
+    const StageRun r = call_stage(name, log, progress, body);
+    std::printf(" %.1f s, peak %.0f MB\n", r.seconds, r.peak_memory_mb);
     std::fflush(stdout);
     res.stages.push_back(r);
-    if (r.exit_code != 0) {
-      std::ifstream in(log);
-      const std::string text(std::istreambuf_iterator<char>(in), {});
-      std::fprintf(stderr, "%s\n", text.substr(text.size() > 3000 ? text.size() - 3000 : 0).c_str());
-      throw InputError(name, fmt::format("the stage failed (exit {}); see its output above (log: {})", r.exit_code,
-                                         log.string()));
-    }
   };
-  if (a.run_vehicle) stage("truck_over_bump", a.vehicle);
-  stage("ground_response", a.ground);
-  stage("postprocess", a.post);
+  if (c.run_vehicle) stage("truck_over_bump", [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
+  stage("ground_response", [&] { stages::run_ground_stage(c.ground); });
+  stage("postprocess", [&] { stages::run_post_stage(c.post); });
 
   read_ppv(dirs.post / "ppv.csv", res);
-  const fs::path vsum = a.run_vehicle ? dirs.vehicle / "vehicle_summary.json" : a.forces_csv.parent_path() / "vehicle_summary.json";
+  const fs::path vsum = c.run_vehicle ? dirs.vehicle / "vehicle_summary.json" : c.forces_csv.parent_path() / "vehicle_summary.json";
   std::error_code ec;
   if (fs::exists(vsum, ec)) {
     const json vj = read_json(vsum);
     res.peak_dynamic_force_N = vj.value("peak_dynamic_force_N", json::array());
     for (const auto& w : vj.value("warnings", json::array())) res.warnings.push_back("vehicle: " + w.get<std::string>());
   } else {
-    res.warnings.push_back("vehicle: no vehicle_summary.json beside " + a.forces_csv.string() +
+    res.warnings.push_back("vehicle: no vehicle_summary.json beside " + c.forces_csv.string() +
                            " (peak dynamic forces unknown)");
   }
   const json gj = read_json(dirs.ground / "run.json");

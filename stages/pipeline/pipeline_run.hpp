@@ -1,6 +1,7 @@
 // One run of the three stages (vehicle -> ground -> post) of a whole-run case into a set of stage folders,
-// with its results read back (PPV table of postprocess, peak dynamic forces, warnings, time and memory),
-// shared by validation (one run) and sensitivity (one run per scenario).
+// each stage a library call in this process, with its results read back from the stages' files (PPV table
+// of postprocess, peak dynamic forces, warnings, time and memory), shared by validation (one run) and
+// sensitivity (one run per scenario).
 #pragma once
 
 #include <filesystem>
@@ -11,13 +12,14 @@
 
 #include "roadvib/common/output_dir.hpp"
 #include "run_case.hpp"
-#include "stage_args.hpp"
-#include "stage_runner.hpp"
+#include "stage_call.hpp"
+#include "stage_cases.hpp"
 
 namespace roadvib::pipeline {
 
 struct PipelineResult {
   std::vector<StageRun> stages;
+  std::shared_ptr<StageCases> cases;  // the stage cases as run (for the resolved case)
   // post/ppv.csv, one entry per receiver (free field, mm/s; dominant frequency of the largest component)
   std::vector<double> distance_m, ppv_x_mm_s, ppv_y_mm_s, ppv_z_mm_s, ppv_vector_mm_s, dominant_frequency_hz, kb_fmax;
   nlohmann::json peak_dynamic_force_N = nlohmann::json::array();
@@ -29,8 +31,8 @@ struct PipelineResult {
 
 /// Runs the stages with their logs appended to `log`. `label` prefixes the progress lines ("stage 2/3 ...");
 /// a failing stage throws InputError naming it, after printing the end of its log.
-PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const std::filesystem::path& bin_dir,
-                            const std::filesystem::path& log, const std::string& label);
+PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const std::filesystem::path& log,
+                            const std::string& label);
 
 /// The output directory output.dir (staged: nothing is half-written). An unwritable one is an InputError
 /// naming output.dir with the case file's line (or --out).

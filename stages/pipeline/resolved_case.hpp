@@ -1,6 +1,6 @@
-// The resolved whole-run case: every key of the case with the value the run used. Keys the case left unset
-// are read back from the stage programs' own resolved cases (vehicle/resolved_case.toml, ground/case.toml,
-// post/resolved_case.toml), so the defaults are never copied here. --case on the file reproduces the run.
+// The resolved whole-run case: every key of the case with the value the run used, taken from the stages'
+// typed cases as they ran (so the defaults are the stages' own, never copied here). --case on the file
+// reproduces the run.
 #pragma once
 
 #include <set>
@@ -8,18 +8,18 @@
 #include <vector>
 
 #include "run_case.hpp"
-#include "stage_args.hpp"
+#include "stage_cases.hpp"
 
 namespace roadvib::pipeline {
 
 struct ResolvedCase {
   std::string toml;                   // the file's text
-  std::vector<std::string> warnings;  // stage options the whole-run case does not carry
 };
 
-/// `program`: "validation" or "sensitivity". Keys in `no_fill` are not read back from the stages (a
-/// sensitivity scenario changed them). `sensitivity`: the [sensitivity] section to write (sensitivity only).
-ResolvedCase resolve_case(const RunCase& rc, const std::string& program, const StageDirs& dirs,
+/// `program`: "validation" or "sensitivity"; `cases`: the stage cases of the run. Keys in `no_fill` are not
+/// taken from the stages (a sensitivity scenario changed them). `sensitivity`: the [sensitivity] section to
+/// write (sensitivity only).
+ResolvedCase resolve_case(const RunCase& rc, const std::string& program, const StageCases& cases,
                           const std::set<std::string>& no_fill = {}, const SensitivitySpec* sensitivity = nullptr);
 
 }  // namespace roadvib::pipeline

@@ -1,5 +1,4 @@
-// Reading the whole-run case (TOML, toml++) with file:line errors, command-line overrides, and the layer
-// tables <-> ground_response's --soil / --road strings.
+// Reading the whole-run case (TOML, toml++) with file:line errors and command-line overrides.
 #include "run_case.hpp"
 
 #include <algorithm>
@@ -226,34 +225,7 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
   return o;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s)
-    if (c == sep) out.push_back(cur), cur.clear();
-    else cur += c;
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
-
-double parse_double(const std::string& s, const std::string& item) {
-  double v = 0;
-  const char* b = s.data();
-  auto [p, ec] = std::from_chars(b, b + s.size(), v);
-  if (ec != std::errc() || p != b + s.size()) throw InputError(item, "not a number: '" + s + "'");
-  return v;
-}
-
 }  // namespace
-
-std::string exact(double v) { return fmt::format("{}", v); }
-
-std::string value_text(const Value& v) {
-  if (auto* d = std::get_if<double>(&v)) return exact(*d);
-  if (auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-  if (auto* s = std::get_if<std::string>(&v)) return *s;
-  return std::get<bool>(v) ? "true" : "false";
-}
 
 void RunCase::read_toml(const std::string& path) {
   file = path;
@@ -333,7 +305,7 @@ void RunCase::set_text(const std::string& id, const std::string& text, const std
   if (!s) throw InputError(item, "unknown case key '" + id + "'");
   switch (s->type) {
     case ValueType::number: {
-      const double v = parse_double(text, item);
+      const double v = parse_number(text, item);
       if (!std::isfinite(v)) throw InputError(item, "expected a finite number");
       set(id, v, item);
       break;
@@ -361,63 +333,6 @@ std::string RunCase::text(const std::string& id) const {
 std::string RunCase::origin(const std::string& id) const {
   auto it = origins.find(id);
   return it == origins.end() ? std::string() : it->second;
-}
-
-// Isotropic elasticity: G = rho cs^2, M = rho cp^2 = E (1 - nu) / ((1 + nu)(1 - 2 nu)), E = 2 G (1 + nu).
-std::string road_text(const std::vector<Layer>& layers) {
-  std::vector<std::string> parts;
-  for (const auto& L : layers) {
-    double E = L.E_Pa, nu = L.nu;
-    if (!L.moduli) {
-      const double a = L.cp_m_s * L.cp_m_s, b = L.cs_m_s * L.cs_m_s;
-      nu = (a - 2 * b) / (2 * (a - b));
-      E = 2 * L.rho_kg_m3 * b * (1 + nu);
-    }
-    parts.push_back(fmt::format("{},{},{},{}", exact(L.thickness_m), exact(E), exact(nu), exact(L.rho_kg_m3)));
-  }
-  return join(parts, ";");
-}
-
-std::string soil_text(const std::vector<Layer>& layers) {
-  std::vector<std::string> parts;
-  for (const auto& L : layers) {
-    double cs = L.cs_m_s, cp = L.cp_m_s;
-    if (L.moduli) {
-      cs = std::sqrt(L.E_Pa / (2 * (1 + L.nu)) / L.rho_kg_m3);
-      cp = std::sqrt(L.E_Pa * (1 - L.nu) / ((1 + L.nu) * (1 - 2 * L.nu)) / L.rho_kg_m3);
-    }
-    parts.push_back(fmt::format("{},{},{},{},{}", std::isinf(L.thickness_m) ? "inf" : exact(L.thickness_m), exact(cs),
-                                exact(cp), exact(L.rho_kg_m3), exact(L.eta)));
-  }
-  return join(parts, ";");
-}
-
-std::vector<Layer> parse_road_text(const std::string& text) {
-  std::vector<Layer> out;
-  for (const auto& p : split(text, ';')) {
-    const auto f = split(p, ',');
-    if (f.size() != 4) throw InputError("road", "expected h,E,nu,rho per layer: '" + p + "'");
-    Layer L;
-    L.moduli = true;
-    L.thickness_m = parse_double(f[0], "road"), L.E_Pa = parse_double(f[1], "road");
-    L.nu = parse_double(f[2], "road"), L.rho_kg_m3 = parse_double(f[3], "road");
-    out.push_back(L);
-  }
-  return out;
-}
-
-std::vector<Layer> parse_soil_text(const std::string& text) {
-  std::vector<Layer> out;
-  for (const auto& p : split(text, ';')) {
-    const auto f = split(p, ',');
-    if (f.size() != 5) throw InputError("soil", "expected h,cs,cp,rho,eta per layer: '" + p + "'");
-    Layer L;
-    L.thickness_m = f[0] == "inf" ? INFINITY : parse_double(f[0], "soil");
-    L.cs_m_s = parse_double(f[1], "soil"), L.cp_m_s = parse_double(f[2], "soil");
-    L.rho_kg_m3 = parse_double(f[3], "soil"), L.eta = parse_double(f[4], "soil");
-    out.push_back(L);
-  }
-  return out;
 }
 
 }  // namespace roadvib::pipeline

@@ -1,8 +1,8 @@
-// The whole-run case of validation and sensitivity (issue 6): one TOML file with sections [vehicle]
+// The whole-run case of validation and sensitivity: one TOML file with sections [vehicle]
 // (+ [vehicle.parameters]), [obstacle], [road] (+ [[road.layers]]), [soil] (+ [[soil.layers]]), [ground],
-// [receivers], [post], [output] and [sensitivity], every key with its SI unit in the name. It is translated
-// into the options of the three stage programs (truck_over_bump, ground_response, postprocess); the stage
-// programs and their own case files are unchanged. Unknown keys and wrong types are InputErrors with the
+// [receivers], [post], [output] and [sensitivity], every key with its SI unit in the name. Its scalar keys are
+// those of the three stages' schemas at their whole-run places (case_settings.cpp); the structured ones
+// (layers, receiver distances, model parameters, scenarios) are read here. Unknown keys and wrong types are InputErrors with the
 // file and line; the command line overrides the file (RunCase::set_text).
 #pragma once
 
@@ -13,11 +13,13 @@
 #include <variant>
 #include <vector>
 
+#include "layer_spec.hpp"
+#include "roadvib/common/schema.hpp"
+
 namespace roadvib::pipeline {
 
 enum class Stage { none, vehicle, ground, post };
-enum class ValueType { number, integer, text, boolean };
-using Value = std::variant<double, std::int64_t, std::string, bool>;
+using ValueType = KeyType;
 
 /// One scalar key of the case: section.key, its type, and the stage option it becomes (stage_key, snake_case).
 struct Setting {
@@ -28,18 +30,15 @@ struct Setting {
   std::string id() const { return section.empty() ? key : section + "." + key; }
 };
 
-/// Every scalar key of the case, in the order of the resolved file.
+/// Every scalar key of the case, in the order of the resolved file: the keys of the three stages' schemas
+/// at their whole-run places, and the pipeline's own (roadvib_version, vehicle.contact_forces_csv,
+/// ground.route, output.dir).
 const std::vector<Setting>& settings();
 /// The setting "section.key", or nullptr.
 const Setting* find_setting(const std::string& id);
 
-/// One layer of [[soil.layers]] or [[road.layers]]: thickness (inf: the half-space), and either the wave
-/// speeds (cs_m_s, cp_m_s) or the moduli (E_Pa, nu), density, loss factor (soil only).
-struct Layer {
-  double thickness_m = 0, cs_m_s = 0, cp_m_s = 0, E_Pa = 0, nu = 0, rho_kg_m3 = 0, eta = 0;
-  bool moduli = false;  // given as E_Pa, nu (else as cs_m_s, cp_m_s)
-  std::string name;
-};
+/// One layer of [[soil.layers]] or [[road.layers]] (the ground stage's layer specification).
+using Layer = stages::LayerSpec;
 
 /// One scenario of sensitivity: the base case with another obstacle and/or speed.
 struct Scenario {
@@ -77,19 +76,8 @@ class RunCase {
   std::optional<std::vector<Layer>> soil_layers, road_layers;  // unset: ground_response's defaults
   std::optional<std::string> receivers_m;         // "0:24" or "0,8,16"
   SensitivitySpec sensitivity;
-  std::vector<std::string> ground_extra;          // raw ground_response options (--ground-option; not in the file)
+  std::vector<std::string> ground_extra;          // ground_response options --KEY=VALUE (--ground-option; not in the file)
   std::string file;                               // the case file read ("" if none)
 };
-
-/// "0.15,5e9,0.35,2300;..." (ground_response's --road) and "h,cs,cp,rho,eta;...;inf,..." (--soil).
-std::string road_text(const std::vector<Layer>& layers);
-std::string soil_text(const std::vector<Layer>& layers);
-/// Their inverses (for the resolved case, read back from the ground stage's case.toml).
-std::vector<Layer> parse_road_text(const std::string& text);
-std::vector<Layer> parse_soil_text(const std::string& text);
-
-/// Shortest text that reads back to the same double.
-std::string exact(double v);
-std::string value_text(const Value& v);
 
 }  // namespace roadvib::pipeline

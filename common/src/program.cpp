@@ -1,0 +1,42 @@
+// stage_main: parse, apply the case file, run, exit code.
+#include "roadvib/common/program.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "roadvib/common/error.hpp"
+
+namespace roadvib {
+
+int guarded(const std::string& name, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
+    return 1;
+  }
+}
+
+int stage_main(const std::string& name, const std::string& description, int argc, char** argv, Schema& schema,
+               const std::function<void(CLI::App&)>& extra, const std::function<int()>& run) {
+  CLI::App app{description};
+  std::string case_file;
+  app.add_option("--case", case_file, "TOML case file of " + name + " (keys: the option names in snake_case)");
+  schema.add_to(app);
+  if (extra) extra(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return guarded(name, [&] {
+    if (!case_file.empty()) schema.apply_toml(case_file);
+    schema.apply_command_line();
+    return run();
+  });
+}
+
+}  // namespace roadvib

@@ -1,0 +1,377 @@
+// Schema: typed case keys bound to fields, read from the command line (CLI11), a stage case file and the
+// whole-run case (toml++), written back as TOML, as a stage command and as a Markdown reference.
+#include "roadvib/common/schema.hpp"
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "roadvib/common/error.hpp"
+
+namespace roadvib {
+
+std::string flag_of(const std::string& key) {
+  std::string f = "--" + key;
+  for (auto& c : f)
+    if (c == '_') c = '-';
+  return f;
+}
+
+std::string exact(double v) { return fmt::format("{}", v); }
+
+std::string value_text(const Value& v) {
+  if (auto* d = std::get_if<double>(&v)) return std::isinf(*d) ? (*d > 0 ? "inf" : "-inf") : exact(*d);
+  if (auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+  if (auto* s = std::get_if<std::string>(&v)) return *s;
+  return std::get<bool>(v) ? "true" : "false";
+}
+
+std::string toml_value(const Value& v) {
+  if (auto* d = std::get_if<double>(&v)) {
+    if (std::isinf(*d)) return *d > 0 ? "inf" : "-inf";
+    std::string t = exact(*d);
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+    return t;
+  }
+  if (auto* s = std::get_if<std::string>(&v)) {
+    std::string o = "\"";
+    for (char c : *s) {
+      if (c == '"' || c == '\\') o += '\\';
+      o += c;
+    }
+    return o + "\"";
+  }
+  return value_text(v);
+}
+
+double parse_number(const std::string& text, const std::string& item, bool allow_inf) {
+  std::string t = text;
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.pop_back();
+  while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.erase(0, 1);
+  if (allow_inf && t == "inf") return INFINITY;
+  double v = 0;
+  const char* b = t.data();
+  auto [p, ec] = std::from_chars(b, b + t.size(), v);
+  if (t.empty() || ec != std::errc() || p != b + t.size()) throw InputError(item, "expected a number, got '" + text + "'");
+  if (!std::isfinite(v)) throw InputError(item, "expected a finite number, got '" + text + "'");
+  return v;
+}
+
+namespace {
+
+int node_line(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+const char* type_word(KeyType t) {
+  switch (t) {
+    case KeyType::number: return "a number";
+    case KeyType::integer: return "an integer";
+    case KeyType::text: return "a string";
+    case KeyType::boolean: return "true or false";
+  }
+  return "?";
+}
+
+}  // namespace
+
+/// One bound key: conversions between its field and the value, text and TOML forms.
+struct Schema::Entry {
+  std::function<void(const Value&, const std::string& item)> set;
+  std::function<std::optional<Value>()> get;
+  std::function<void(const std::string&, const std::string& item)> set_text;
+  std::string raw;           // command-line text
+  bool flag = false, raw_flag = false;
+  CLI::Option* opt = nullptr;
+  std::string origin;
+};
+
+Schema::Schema(std::string stage, std::string section) : stage_(std::move(stage)), section_(std::move(section)) {}
+Schema::~Schema() = default;
+
+void Schema::push(KeyInfo info, std::unique_ptr<Entry> e) {
+  if (info.case_id.empty()) info.case_id = section_.empty() ? info.key : section_ + "." + info.key;
+  if (info.case_id == "-") info.case_id.clear();
+  if (auto v = e->get()) info.default_text = value_text(*v);
+  info_.push_back(std::move(info));
+  entries_.push_back(std::move(e));
+}
+
+namespace {
+
+// Conversions of a Value into each field type (the whole-run reader has checked the TOML type).
+void assign(double& f, const Value& v, const std::string& item) {
+  if (auto* d = std::get_if<double>(&v)) f = *d;
+  else if (auto* i = std::get_if<std::int64_t>(&v)) f = double(*i);
+  else throw InputError(item, "expected a number");
+}
+void assign(int& f, const Value& v, const std::string& item) {
+  if (auto* i = std::get_if<std::int64_t>(&v)) f = int(*i);
+  else throw InputError(item, "expected an integer");
+}
+void assign(std::string& f, const Value& v, const std::string& item) {
+  if (auto* s = std::get_if<std::string>(&v)) f = *s;
+  else throw InputError(item, "expected a string");
+}
+void assign(bool& f, const Value& v, const std::string& item) {
+  if (auto* b = std::get_if<bool>(&v)) f = *b;
+  else throw InputError(item, "expected true or false");
+}
+void assign(std::optional<double>& f, const Value& v, const std::string& item) {
+  double d = 0;
+  assign(d, v, item);
+  f = d;
+}
+
+Value from_text(KeyType t, const std::string& text, const std::string& item) {
+  switch (t) {
+    case KeyType::number: return parse_number(text, item);
+    case KeyType::integer: {
+      std::int64_t v = 0;
+      auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (text.empty() || ec != std::errc() || p != text.data() + text.size())
+        throw InputError(item, "expected an integer, got '" + text + "'");
+      return v;
+    }
+    case KeyType::boolean:
+      if (text == "true" || text == "1") return true;
+      if (text == "false" || text == "0") return false;
+      throw InputError(item, "expected true or false, got '" + text + "'");
+    case KeyType::text: break;
+  }
+  return text;
+}
+
+template <class T>
+std::optional<Value> current(const T& f) {
+  if constexpr (std::is_same_v<T, std::optional<double>>) {
+    return f ? std::optional<Value>(*f) : std::nullopt;
+  } else if constexpr (std::is_same_v<T, int>) {
+    return Value(std::int64_t(f));
+  } else {
+    return Value(f);
+  }
+}
+
+template <class T>
+KeyType type_of() {
+  if constexpr (std::is_same_v<T, int>) return KeyType::integer;
+  else if constexpr (std::is_same_v<T, std::string>) return KeyType::text;
+  else if constexpr (std::is_same_v<T, bool>) return KeyType::boolean;
+  else return KeyType::number;
+}
+
+}  // namespace
+
+#define ROADVIB_SCHEMA_ADD(T)                                                                                    \
+  void Schema::add(const std::string& key, T& value, const std::string& help, const std::string& case_id) {     \
+    auto e = std::make_unique<Entry>();                                                                          \
+    const KeyType kt = type_of<T>();                                                                             \
+    e->set = [&value](const Value& v, const std::string& item) { assign(value, v, item); };                     \
+    e->get = [&value] { return current(value); };                                                               \
+    e->set_text = [&value, kt](const std::string& t, const std::string& item) {                                 \
+      assign(value, from_text(kt, t, item), item);                                                               \
+    };                                                                                                           \
+    e->flag = kt == KeyType::boolean;                                                                            \
+    push({key, case_id, kt, help, {}, false}, std::move(e));                                                     \
+  }
+ROADVIB_SCHEMA_ADD(double)
+ROADVIB_SCHEMA_ADD(int)
+ROADVIB_SCHEMA_ADD(std::string)
+ROADVIB_SCHEMA_ADD(bool)
+ROADVIB_SCHEMA_ADD(std::optional<double>)
+#undef ROADVIB_SCHEMA_ADD
+
+void Schema::add_text(const std::string& key, const std::string& help,
+                      std::function<void(const std::string&, const std::string&)> parse, std::function<std::string()> format,
+                      const std::string& case_id) {
+  auto e = std::make_unique<Entry>();
+  e->set = [parse](const Value& v, const std::string& item) {
+    if (auto* s = std::get_if<std::string>(&v)) return parse(*s, item);
+    throw InputError(item, "expected a string");
+  };
+  e->get = [format] { return std::optional<Value>(format()); };
+  e->set_text = parse;
+  push({key, case_id, KeyType::text, help, {}, true}, std::move(e));
+}
+
+void Schema::add_table(const std::string& key, const std::string& flag, std::map<std::string, double>& values,
+                       const std::string& help) {
+  table_ = std::make_unique<Table>(Table{key, flag, help, &values, {}, nullptr});
+}
+
+std::string Schema::table_key() const { return table_ ? table_->key : std::string(); }
+
+Schema::Entry& Schema::entry(const std::string& key) {
+  for (std::size_t i = 0; i < info_.size(); ++i)
+    if (info_[i].key == key) return *entries_[i];
+  throw std::logic_error(stage_ + ": no key '" + key + "' in the schema");
+}
+const Schema::Entry& Schema::entry(const std::string& key) const { return const_cast<Schema*>(this)->entry(key); }
+
+const KeyInfo* Schema::find(const std::string& key) const {
+  for (const auto& k : info_)
+    if (k.key == key) return &k;
+  return nullptr;
+}
+
+const KeyInfo* Schema::find_case_id(const std::string& id) const {
+  for (const auto& k : info_)
+    if (!k.case_id.empty() && k.case_id == id) return &k;
+  return nullptr;
+}
+
+void Schema::add_to(CLI::App& app) {
+  for (std::size_t i = 0; i < info_.size(); ++i) {
+    auto& e = *entries_[i];
+    const auto& k = info_[i];
+    const std::string help = k.help + (k.case_id.empty() || k.case_id == k.key ? "" : " [case: " + k.case_id + "]");
+    if (e.flag)
+      e.opt = app.add_flag(flag_of(k.key), e.raw_flag, help);
+    else
+      e.opt = app.add_option(flag_of(k.key), e.raw, help)->default_str(k.default_text);
+  }
+  if (table_) table_->opt = app.add_option(table_->flag, table_->raw, table_->help + " (NAME=VALUE, repeatable)");
+}
+
+void Schema::apply_command_line() {
+  for (std::size_t i = 0; i < info_.size(); ++i) {
+    auto& e = *entries_[i];
+    if (!e.opt || e.opt->count() == 0) continue;
+    const std::string item = flag_of(info_[i].key);
+    if (e.flag)
+      e.set(Value(e.raw_flag), item);
+    else
+      e.set_text(e.raw, item);
+    e.origin = item;
+  }
+  if (table_)
+    for (const auto& s : table_->raw) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) throw InputError(table_->flag, "expected NAME=VALUE, got '" + s + "'");
+      const std::string name = s.substr(0, eq);
+      (*table_->values)[name] = parse_number(s.substr(eq + 1), table_->flag + " " + name);
+    }
+}
+
+void Schema::apply_toml(const std::string& path) {
+  case_file_ = path;
+  toml::table tbl;
+  try {
+    tbl = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError("case file", std::string(e.description()), path, static_cast<int>(e.source().begin.line));
+  }
+  for (auto&& [k, node] : tbl) {
+    const std::string key(k.str());
+    const int line = node_line(node);
+    if (table_ && key == table_->key) {
+      auto* sub = node.as_table();
+      if (!sub) throw InputError(key, "expected a table [" + key + "]", path, line);
+      for (auto&& [nk, nv] : *sub) {
+        const std::string name(nk.str());
+        auto v = nv.value<double>();
+        if (!v || !std::isfinite(*v)) throw InputError(key + "." + name, "expected a finite number", path, node_line(nv));
+        bool on_cli = false;
+        for (const auto& s : table_->raw) on_cli = on_cli || s.rfind(name + "=", 0) == 0;
+        if (!on_cli) (*table_->values)[name] = *v;
+        lines_[key + "." + name] = node_line(nv);
+      }
+      continue;
+    }
+    const KeyInfo* info = find(key);
+    if (!info) throw InputError(key, "unknown key of " + stage_ + " (see " + stage_ + " --help)", path, line);
+    auto& e = entry(key);
+    if (e.opt && e.opt->count() > 0) continue;  // the command line wins
+    std::optional<Value> v;
+    switch (info->type) {
+      case KeyType::number:
+        if (node.is_number()) v = *node.value<double>();
+        break;
+      case KeyType::integer:
+        if (auto x = node.as_integer()) v = std::int64_t(x->get());
+        break;
+      case KeyType::text:
+        if (auto x = node.value_exact<std::string>()) v = *x;
+        break;
+      case KeyType::boolean:
+        if (auto x = node.value_exact<bool>()) v = *x;
+        break;
+    }
+    if (!v) throw InputError(key, std::string("expected ") + type_word(info->type), path, line);
+    if (auto* d = std::get_if<double>(&*v); d && !std::isfinite(*d)) throw InputError(key, "expected a finite number", path, line);
+    try {
+      e.set(*v, key);
+    } catch (const InputError& err) {
+      throw InputError(key, err.what(), path, line);
+    }
+    e.origin = fmt::format("{}:{}", path, line);
+  }
+}
+
+void Schema::set(const std::string& key, const Value& v, const std::string& origin) {
+  auto& e = entry(key);
+  e.set(v, origin.empty() ? key : origin);
+  e.origin = origin;
+}
+
+void Schema::set_text(const std::string& key, const std::string& text, const std::string& origin) {
+  auto& e = entry(key);
+  e.set_text(text, origin.empty() ? flag_of(key) : origin);
+  e.origin = origin;
+}
+
+std::optional<Value> Schema::value(const std::string& key) const { return entry(key).get(); }
+
+std::string Schema::text(const std::string& key) const {
+  const auto v = entry(key).get();
+  return v ? value_text(*v) : std::string();
+}
+
+std::string Schema::origin(const std::string& key) const { return entry(key).origin; }
+
+int Schema::line_of(const std::string& table, const std::string& name) const {
+  auto it = lines_.find(table + "." + name);
+  return it == lines_.end() ? 0 : it->second;
+}
+
+std::string Schema::to_toml() const {
+  std::ostringstream s;
+  for (std::size_t i = 0; i < info_.size(); ++i)
+    if (auto v = entries_[i]->get()) s << info_[i].key << " = " << toml_value(*v) << "\n";
+  if (table_) {
+    s << "\n[" << table_->key << "]\n";
+    for (const auto& [n, v] : *table_->values) s << n << " = " << toml_value(v) << "\n";
+  }
+  return s.str();
+}
+
+std::vector<std::string> Schema::command_line() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < info_.size(); ++i) {
+    const auto v = entries_[i]->get();
+    if (!v || value_text(*v).empty()) continue;
+    out.push_back(flag_of(info_[i].key) + "=" + value_text(*v));
+  }
+  if (table_)
+    for (const auto& [n, v] : *table_->values) out.insert(out.end(), {table_->flag, n + "=" + exact(v)});
+  return out;
+}
+
+std::string Schema::reference_markdown() const {
+  std::ostringstream s;
+  s << "| key (stage case, `" << stage_ << " --KEY`) | whole-run case | type | default | meaning |\n|---|---|---|---|---|\n";
+  auto cell = [](std::string t) {
+    for (std::size_t at = 0; (at = t.find('|', at)) != std::string::npos; at += 2) t.replace(at, 1, "\\|");
+    return t;
+  };
+  for (const auto& k : info_)
+    s << "| `" << k.key << "` | " << (k.case_id.empty() ? "-" : "`" + k.case_id + "`") << " | "
+      << (k.structured ? "text (structured)" : type_word(k.type)) << " | "
+      << (k.default_text.empty() ? "-" : "`" + cell(k.default_text) + "`") << " | " << cell(k.help) << " |\n";
+  if (table_) s << "| `[" << table_->key << "]` | - | table of numbers | - | " << cell(table_->help) << " |\n";
+  return s.str();
+}
+
+}  // namespace roadvib

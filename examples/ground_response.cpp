@@ -1,0 +1,29 @@
+// ground_response: the ground step of the paper's model. The truck's tyre forces of the vehicle step (a
+// contact_forces.csv of truck_over_bump) move as tyre pressures over a layered road on layered soil; the
+// free-field response is recorded every metre from the wheel path's centre line.
+//
+// Sample run (a quick 15 Hz resolution; the paper's 50 Hz is the default):
+//   ./build/default/examples/truck_over_bump --out results/vehicle
+//   ./build/default/examples/ground_response --forces results/vehicle/contact_forces.csv --fmax-hz 15 --out results/ground
+//
+// Model (runtime/sem): spectral elements of order 4 on a box (absorbing faces with viscous springs), the road
+// strip standing on the soil with its layers inside the road's elements, explicit leapfrog. Frame: x along
+// the road (x = 0 at the obstacle: box x = file x + --x-shift-m), y = 0 the truck's axis, receivers at
+// (--receiver-x-m, -d, surface). Soil, road, patch and track data default to the representative values of
+// the validation case (printed as such).
+// Writes DIR/receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2 per receiver d0m, d1m, ...; t_s in the force
+// file's time), DIR/surface.pvd + DIR/snapshots/*.vtu, DIR/resolution.txt, DIR/case.toml, DIR/run.json.
+// The stage itself (schema and run) is stages/ground.
+#include "ground_stage.hpp"
+#include "roadvib/common/program.hpp"
+
+int main(int argc, char** argv) {
+  using namespace roadvib;
+  stages::GroundCase c;
+  Schema schema("ground_response", "ground");
+  stages::ground_schema(schema, c);
+  return stage_main("ground_response",
+                    "ground_response: the tyre forces of the vehicle step as moving pressures on a layered road over "
+                    "layered\nsoil (spectral elements, explicit); writes the free-field response at receivers every metre.",
+                    argc, argv, schema, {}, [&] { return stages::run_ground_stage(c), 0; });
+}

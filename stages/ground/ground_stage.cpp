@@ -1,0 +1,277 @@
+// The ground stage: its schema and the run of the paper's model on the spectral-element box (runtime/sem):
+// the receivers, the time window in the force file's time, the box around the load path, the moving tyre
+// loads, the resolution check, the stepping and the output files.
+#include "ground_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "roadvib/common/csv.hpp"
+#include "roadvib/common/error.hpp"
+#include "roadvib/common/output_dir.hpp"
+#include "roadvib/sem/contact_forces.hpp"
+#include "roadvib/sem/ground_run.hpp"
+
+namespace roadvib::stages {
+
+namespace {
+
+/// The largest damping ratio of the model's regions at f (Material::damping_ratio, paper eq. 2).
+double max_damping_ratio(const sem::ElasticBox& box, double f_hz) {
+  double xi = 0;
+  for (const auto& m : box.regions()) xi = std::max(xi, m.damping_ratio(f_hz));
+  return xi;
+}
+
+/// First time at which x(t) >= x (linear interpolation); the last time if never.
+double time_at(const std::vector<double>& t, const std::vector<double>& x, double target) {
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (x[i] >= target) return t[i - 1] + (t[i] - t[i - 1]) * (target - x[i - 1]) / std::max(1e-300, x[i] - x[i - 1]);
+  return t.back();
+}
+
+/// Soil layers -> materials (beta = eta / (2 pi f_eta), paper eq. 3).
+std::vector<sem::Layer> soil_materials(const std::vector<LayerSpec>& layers, double f_eta) {
+  std::vector<sem::Layer> out;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto& L = layers[i];
+    const std::string item = fmt::format("--soil layer {}", i + 1);
+    require(L.eta >= 0, item, "the loss factor must not be negative");
+    out.push_back({std::isinf(L.thickness_m) ? 0.0 : L.thickness_m,
+                   fem::Material::from_speeds(L.name, L.shear_speed(), L.compression_speed(), L.rho_kg_m3,
+                                              fem::Material::beta_from_loss_factor(L.eta, f_eta), item)});
+  }
+  return out;
+}
+
+/// Road layers -> materials (undamped: the validation case gives no road damping).
+std::vector<sem::RoadLayer> road_materials(const std::vector<LayerSpec>& layers) {
+  std::vector<sem::RoadLayer> out;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto& L = layers[i];
+    out.push_back({L.thickness_m, fem::Material::from_moduli(L.name, L.young_modulus(), L.poisson_ratio(), L.rho_kg_m3, 0.0,
+                                                            fmt::format("--road layer {}", i + 1))});
+  }
+  return out;
+}
+
+std::string resolved_toml(const GroundCase& c) {
+  GroundCase copy = c;
+  Schema s("ground_response", "ground");
+  ground_schema(s, copy);
+  return s.to_toml();
+}
+
+}  // namespace
+
+std::vector<double> parse_distances(const std::string& text, const std::string& item) {
+  std::vector<double> dist;
+  std::vector<std::string> f;
+  std::string cur;
+  const char sep = text.find(':') != std::string::npos ? ':' : ',';
+  for (char ch : text + sep)
+    if (ch == sep) {
+      if (!cur.empty()) f.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  if (sep == ':') {
+    require(f.size() == 2, item, "a range reads FIRST:LAST (every metre)");
+    const double a = parse_number(f[0], item), b = parse_number(f[1], item);
+    require(b >= a && b - a <= 1e5, item, "a range FIRST:LAST needs FIRST <= LAST");
+    for (double d = a; d <= b + 1e-9; d += 1) dist.push_back(d);
+  } else {
+    for (const auto& s : f) dist.push_back(parse_number(s, item));
+  }
+  require(!dist.empty(), item, "at least one receiver");
+  for (double d : dist) require(d >= 0, item, "distances must not be negative");
+  return dist;
+}
+
+void ground_schema(Schema& s, GroundCase& c) {
+  s.add("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
+  s.add("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
+  s.add("out", c.out, "output directory (required)", "-");
+  s.add_text("receivers_m", "receiver distances from the wheel path's centre line, m: list \"0,8,16\" or range \"0:24\" (every metre)",
+             [&c](const std::string& t, const std::string& item) { (void)parse_distances(t, item), c.receivers = t; },
+             [&c] { return c.receivers; }, "receivers.distances_m");
+  s.add("receiver_x_m", c.receiver_x, "x of the receiver line (x = 0: the obstacle), m", "receivers.x_m");
+  s.add("duration_s", c.duration, "ground run length, s (0: until the rear axle is 3 m past the obstacle + 0.5 s)");
+  s.add("t_start_s", c.t_start, "start in the force file's time, s (0: when the front axle is lead_m before the obstacle)");
+  s.add("lead_m", c.lead_m, "distance of the front axle before the obstacle at the start, m");
+  s.add("fmax_hz", c.fmax, "highest frequency of interest (resolution target), Hz");
+  s.add("load", c.load, "total (static + dynamic, as in the paper) | dynamic");
+  s.add("ramp_s", c.ramp, "raised-cosine switch-on of the loads, s");
+  s.add("viscous_springs", c.springs, "springs of the viscous-spring boundary on the absorbing faces (sustained loads)");
+  s.add("damping_model", c.damping,
+           "band-limited (beta K on the velocity low-passed at the cut-off: the paper's Kelvin-Voigt damping below it, a "
+           "3x larger explicit step) | kelvin-voigt (the paper's beta K at every frequency)");
+  s.add("damping_cutoff_hz", c.cutoff, "cut-off of the band-limited damping, Hz (0: 8 x f_max)");
+  s.add("local_time_stepping", c.lts,
+           "substeps for the road's stiff elements (Diaz and Grote 2009); off: the whole model at the asphalt's step");
+  s.add("eta_frequency_hz", c.eta_f, "frequency at which beta = eta / (2 pi f) is set (paper eq. 3), Hz", "soil.eta_frequency_hz");
+  s.add("road_width_m", c.road_width, "road width, m (representative)", "road.width_m");
+  s.add("road_axis_y_m", c.road_axis, "y of the road axis (the truck's axis is y = 0), m (representative)", "road.axis_y_m");
+  s.add("patch_length_m", c.patch_l, "tyre contact patch along x, per wheel, m (representative)", "vehicle.patch_length_m");
+  s.add("patch_width_m", c.patch_w, "tyre contact patch along y, per wheel, m (representative)", "vehicle.patch_width_m");
+  s.add("track_width_m", c.track, "wheel centre to wheel centre, m (representative)", "vehicle.track_width_m");
+  s.add("x_shift_m", c.x_shift, "box x = force-file x + x_shift_m (the box's x = 0 is the obstacle)");
+  s.add("order", c.order, "spectral-element order");
+  s.add("points_per_wavelength", c.ppw, "GLL intervals per shear wavelength at f_max");
+  s.add("size_m", c.size, "element edge in x and y, m (0: from the resolution target)");
+  s.add("dt_s", c.dt, "time step, s (0: 0.9 of the stable step)");
+  s.add("margin_m", c.margin, "box margin around the load path in x, m");
+  s.add("y_margin_m", c.y_margin, "box margin beyond the last receiver and the road edge, m");
+  s.add("depth_m", c.depth, "box depth, m");
+  s.add("output_dt_s", c.output_dt, "sampling of receivers.csv, s: block means of the steps in each interval (a "
+                                       "boxcar anti-alias filter); 0: every step");
+  s.add("snapshot_every", c.snapshot_every, "surface VTU every N steps (-1: every 0.02 s; 0: none)", "output.snapshot_every");
+  s.add_text("soil", "soil layers \"h,cs,cp,rho,eta;...;inf,cs,cp,rho,eta\" [m, m/s, m/s, kg/m^3, -] (representative)",
+             [&c](const std::string& t, const std::string& item) { c.soil = parse_soil_layers(t, item); },
+             [&c] { return soil_layers_text(c.soil); }, "soil.layers");
+  s.add_text("road", "road layers top first \"h,E,nu,rho;...\" [m, Pa, -, kg/m^3] (representative); \"\" for no road",
+             [&c](const std::string& t, const std::string& item) { c.road = parse_road_layers(t, item); },
+             [&c] { return road_layers_text(c.road); }, "road.layers");
+}
+
+void run_ground_stage(const GroundCase& c) {
+    require(!c.forces.empty(), "--forces", "a contact_forces.csv of the vehicle step is required");
+    require(!c.out.empty(), "--out", "an output directory is required");
+    require(c.mesh.empty(), "--mesh",
+            "reading mesh_ground's tetrahedral mesh is not supported by the spectral-element ground model (it builds its "
+            "own box from --soil, --road and the resolution target); leave --mesh out");
+    require(c.output_dt >= 0, "--output-dt-s", "must not be negative");
+    const auto load_part = sem::parse_load_part(c.load);
+    auto forces = sem::read_contact_forces(c.forces);
+    const std::vector<double> dist = parse_distances(c.receivers, "--receivers-m");
+    const double rmax = *std::max_element(dist.begin(), dist.end());
+    // Time window in the force file's time.
+    const auto& front = forces.axles.front();
+    const auto& rear = forces.axles.back();
+    const double t0 = c.t_start > 0 ? c.t_start : std::max(forces.t_s.front(), time_at(forces.t_s, front.x_m, -c.lead_m - c.x_shift));
+    const double dur = c.duration > 0 ? c.duration : time_at(forces.t_s, rear.x_m, 3.0 - c.x_shift) + 0.5 - t0;
+    require(dur > 0, "--duration-s", "the run would have no length");
+    // Box around the load path and the receivers.
+    double xlo = 1e300, xhi = -1e300;
+    for (const auto& a : forces.axles)
+      for (std::size_t i = 0; i < forces.t_s.size(); ++i)
+        if (forces.t_s[i] >= t0 - 1e-9 && forces.t_s[i] <= t0 + dur + 1e-9)
+          xlo = std::min(xlo, a.x_m[i] + c.x_shift), xhi = std::max(xhi, a.x_m[i] + c.x_shift);
+    require(xlo <= xhi, "--forces", fmt::format("{}: no samples between t = {:g} and {:g} s", c.forces, t0, t0 + dur));
+    sem::GroundModelSpec ms;
+    ms.soil = soil_materials(c.soil, c.eta_f);
+    ms.road = road_materials(c.road);
+    ms.road_width_m = c.road_width, ms.road_axis_y_m = c.road_axis;
+    ms.x_min_m = std::min(xlo, c.receiver_x) - c.margin, ms.x_max_m = std::max(xhi, c.receiver_x) + c.margin;
+    ms.y_min_m = -rmax - c.y_margin;
+    ms.y_max_m = std::max(c.road_axis + 0.5 * c.road_width, 0.5 * c.track + c.patch_w) + c.y_margin;
+    ms.depth_m = c.depth, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
+    ms.x_breaks_m = {c.receiver_x};
+    auto model = sem::build_ground_model(ms);
+    if (load_part == sem::LoadPart::total && c.springs)
+      model.box.set_boundary_springs({0.5 * (xlo + xhi), 0.0, 0.0});
+    sem::MovingLoadOptions lo;
+    lo.patch_length_m = c.patch_l, lo.patch_width_m = c.patch_w, lo.track_width_m = c.track, lo.y_path_m = 0;
+    lo.x_shift_m = c.x_shift, lo.load = load_part;
+    if (!ms.road.empty()) lo.y_road_min_m = model.road_y_min_m, lo.y_road_max_m = model.road_y_max_m;
+    const sem::MovingTyreLoads loads(model.box, forces, lo);
+    sem::GroundRunCase gc;
+    gc.t_begin_s = t0, gc.duration_s = dur, gc.ramp_s = c.ramp, gc.dt_s = c.dt;
+    for (double d : dist) gc.receivers.push_back({fmt::format("d{:g}m", d), {c.receiver_x, -d, model.surface_z_m(-d)}});
+    loads.validate(t0, t0 + dur);  // before the output directory exists
+    for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
+    OutputDir dir(c.out);
+    std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
+                "shared/reference/validation-case.md unless set (not measured)\n");
+    std::printf("loads: %s force of %zu axles from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
+                "y %.1f..%.1f, depth %.1f m\n",
+                sem::to_string(load_part), forces.n_axles(), c.forces.c_str(), t0, t0 + dur, xlo, xhi, ms.x_min_m, ms.x_max_m,
+                ms.y_min_m, ms.y_max_m, ms.depth_m);
+    // Resolution check before stepping.
+    std::vector<std::string> warnings;
+    gc.local_time_stepping = c.lts;
+    require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
+            "expected band-limited or kelvin-voigt, got '" + c.damping + "'");
+    require(c.cutoff >= 0, "--damping-cutoff-hz", "must not be negative");
+    const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
+    require(fc == 0 || fc >= 2 * c.fmax, "--damping-cutoff-hz",
+            fmt::format("{:g} Hz is too close to f_max = {:g} Hz (the damping would differ from the paper's inside the "
+                        "band): use at least 2 f_max", fc, c.fmax));
+    gc.damping_cutoff_hz = fc;
+    gc.steps = sem::plan_ground_steps(model, c.dt, c.lts, fc);
+    const double dt = gc.steps.dt_s;
+    gc.dt_s = dt;
+    const auto resolution = sem::ground_resolution(model.box, c.fmax, dt, warnings,
+                                                   gc.steps.fine_element.empty() ? nullptr : &gc.steps.fine_element,
+                                                   gc.steps.substeps);
+    for (const auto& l : resolution) std::printf("%s\n", l.c_str());
+    for (const auto& m : model.box.regions())
+      std::printf("  damping of %-16s beta = %.4g s: damping ratio %.3g at %g Hz, %.3g at f_max\n", m.name.c_str(), m.beta_s,
+                  m.damping_ratio(c.eta_f), c.eta_f, m.damping_ratio(c.fmax));
+    if (fc > 0) {
+      // Loss tangent and modulus of the band-limited model against Kelvin-Voigt (ExplicitStepper's header):
+      // M* = M (1 + i w beta / (1 + i w tau)); damping lower by 1 - 1 / (1 + (w tau)^2 + beta w^2 tau), speed
+      // higher by ~ beta w^2 tau / (2 (1 + (w tau)^2)).
+      auto lower = [&](double f) {
+        const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
+        return 100 * (1 - 1 / (1 + wt * wt + bw * wt));
+      };
+      auto faster = [&](double f) {
+        const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
+        return 50 * bw * wt / (1 + wt * wt);
+      };
+      std::printf("  damping model: band-limited at %g Hz (the paper's Kelvin-Voigt below it; damping %.2f %% lower and waves "
+                  "%.2f %% faster than the paper's at %g Hz, %.1f %% and %.2f %% at f_max)\n",
+                  fc, lower(c.eta_f), faster(c.eta_f), c.eta_f, lower(c.fmax), faster(c.fmax));
+    } else {
+      std::printf("  damping model: Kelvin-Voigt (the paper's beta K at every frequency)\n");
+    }
+    for (const auto& w : warnings) std::printf("warning: %s\n", w.c_str());
+    gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
+    std::fflush(stdout);
+    auto res = sem::run_ground(model, loads, gc, std::cout, &dir);
+    // receivers.csv in the force file's time, decimated to output_dt by block means (centred in each block).
+    Table full = res.recorder.table();
+    const auto k = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / res.dt_s))) : 1;
+    Table table;
+    for (std::size_t c = 0; c < full.columns.size(); ++c) {
+      std::vector<double> col;
+      for (std::size_t i = 0; i + k <= full.data[c].size(); i += k) {
+        double m = 0;
+        for (std::size_t j = 0; j < k; ++j) m += full.data[c][i + j];
+        col.push_back(m / double(k));
+      }
+      table.add_column(full.columns[c], col);
+    }
+    for (double& t : table.data[0]) t += t0;
+    write_csv(dir.file("receivers.csv"), table);
+    {
+      std::ofstream f(dir.file("resolution.txt"));
+      for (const auto& l : resolution) f << l << "\n";
+      for (const auto& w : warnings) f << "warning: " << w << "\n";
+    }
+    {
+      std::ofstream f(dir.file("case.toml"));
+      f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n" << resolved_toml(c);
+    }
+    nlohmann::json j;
+    j["representative_data"] = true;
+    j["load"] = sem::to_string(load_part);
+    j["t_begin_s"] = t0, j["duration_s"] = dur, j["dt_s"] = res.dt_s, j["stable_dt_s"] = res.stable_dt_s;
+    j["road_substeps"] = res.substeps;
+    j["damping_model"] = fc > 0 ? "band-limited" : "kelvin-voigt", j["damping_cutoff_hz"] = fc;
+    j["elements"] = res.n_elements - res.n_void, j["nodes"] = res.n_nodes, j["dofs"] = res.n_dofs, j["steps"] = res.n_steps;
+    j["setup_s"] = res.setup_s, j["stepping_s"] = res.stepping_s, j["peak_memory_mb"] = res.peak_rss_mb;
+    j["fmax_hz"] = c.fmax, j["warnings"] = warnings, j["output_dt_s"] = double(k) * res.dt_s;
+    std::ofstream(dir.file("run.json")) << j.dump(2) << "\n";
+    dir.commit();
+    std::printf("wrote %s (and surface.pvd, resolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str());
+}
+
+}  // namespace roadvib::stages

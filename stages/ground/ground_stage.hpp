@@ -1,0 +1,40 @@
+// The ground stage as a library call (the spectral-element box route): its typed case, its schema (command
+// line of ground_response, its TOML case, the whole-run case's [ground], [soil], [road], [receivers] and
+// [output] keys) and the run: the vehicle step's tyre forces as moving pressures on the layered road over
+// layered soil, the free-field response at the receivers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "layer_spec.hpp"
+#include "roadvib/common/schema.hpp"
+
+namespace roadvib::stages {
+
+struct GroundCase {
+  std::string forces, mesh, out, receivers = "0:24", load = "total";
+  std::vector<LayerSpec> soil = parse_soil_layers(
+      "1.5,130,260,1800,0.06;2.5,180,360,1850,0.06;inf,250,500,1900,0.04", "soil");
+  std::vector<LayerSpec> road = parse_road_layers("0.15,5e9,0.35,2300;0.30,3e8,0.35,2100;0.40,1.5e8,0.35,2000", "road");
+  double duration = 0, fmax = 50, t_start = 0, lead_m = 6, ramp = 0.5, eta_f = 15, ppw = 6, size = 0, dt = 0;
+  double receiver_x = 0, x_shift = 0, margin = 8, depth = 20, y_margin = 6;
+  double patch_l = 0.20, patch_w = 0.25, track = 2.0, road_width = 7.0, road_axis = 1.75;
+  double output_dt = 1e-3;
+  int order = 4, snapshot_every = -1;
+  bool springs = true, lts = true;
+  std::string damping = "band-limited";
+  double cutoff = 0;
+};
+
+/// Binds every key of the ground stage to `c`.
+void ground_schema(Schema& s, GroundCase& c);
+
+/// Receiver distances of "0,8,16" (a list) or "0:24" (every metre); `item` names the option in errors.
+std::vector<double> parse_distances(const std::string& text, const std::string& item);
+
+/// Runs the ground step and writes receivers.csv, surface.pvd + snapshots/, resolution.txt, case.toml and
+/// run.json into c.out (staged: a failure leaves nothing behind).
+void run_ground_stage(const GroundCase& c);
+
+}  // namespace roadvib::stages

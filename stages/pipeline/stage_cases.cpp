@@ -1,0 +1,114 @@
+// stage_cases: the whole-run case applied to the stages' typed cases; check_case: the checks before a run.
+#include "stage_cases.hpp"
+
+#include <cstdlib>
+#include <fmt/format.h>
+
+#include "registry.hpp"
+#include "roadvib/common/error.hpp"
+
+namespace roadvib::pipeline {
+
+namespace fs = std::filesystem;
+
+StageCases::StageCases() {
+  stages::vehicle_schema(vehicle_schema, vehicle);
+  stages::ground_schema(ground_schema, ground);
+  stages::post_schema(post_schema, post);
+}
+
+Schema& StageCases::schema(Stage s) {
+  return s == Stage::vehicle ? vehicle_schema : s == Stage::ground ? ground_schema : post_schema;
+}
+
+void case_error(const RunCase& rc, const std::string& id, const std::string& message) {
+  const std::string o = rc.origin(id);
+  const auto colon = o.rfind(':');
+  if (colon != std::string::npos && colon + 1 < o.size() && o.find_first_not_of("0123456789", colon + 1) == std::string::npos)
+    throw InputError(id, message, o.substr(0, colon), std::atoi(o.c_str() + colon + 1));
+  throw InputError(o.empty() ? id : o, message);  // set on the command line: name the option
+}
+
+fs::path case_path(const RunCase& rc, const std::string& id) {
+  fs::path p = rc.text(id);
+  if (p.empty() || p.is_absolute()) return p;
+  if (!rc.file.empty() && rc.origin(id).rfind(rc.file + ":", 0) == 0) p = fs::path(rc.file).parent_path() / p;
+  return fs::absolute(p).lexically_normal();
+}
+
+std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs) {
+  auto c = std::make_unique<StageCases>();
+  for (const auto& s : settings()) {
+    if (s.stage == Stage::none || !rc.has(s.id())) continue;
+    Value v = rc.values.at(s.id());
+    if (s.key == "profile_csv") v = case_path(rc, s.id()).string();
+    const std::string origin = rc.origin(s.id());
+    try {
+      c->schema(s.stage).set(s.stage_key, v, origin.empty() ? s.id() : origin);
+    } catch (const InputError& e) {
+      case_error(rc, s.id(), e.what());
+    }
+  }
+  auto& vc = c->vehicle.vehicle;
+  vc.parameters = rc.parameters;
+  for (const auto& [name, o] : rc.parameter_origins) c->origin["parameters." + name] = o;
+  if (rc.soil_layers) c->ground.soil = *rc.soil_layers;
+  if (rc.road_layers) c->ground.road = *rc.road_layers;
+  if (rc.receivers_m) c->ground_schema.set_text("receivers_m", *rc.receivers_m, rc.origin("receivers.distances_m"));
+  for (const auto& raw : rc.ground_extra) {
+    // --ground-option=--KEY=VALUE (or KEY=VALUE): any key of the ground stage.
+    std::string t = raw.rfind("--", 0) == 0 ? raw.substr(2) : raw;
+    const auto eq = t.find('=');
+    std::string key = t.substr(0, eq);
+    for (auto& ch : key)
+      if (ch == '-') ch = '_';
+    const auto* k = c->ground_schema.find(key);
+    if (!k) throw InputError("--ground-option " + raw, "ground_response has no option " + flag_of(key));
+    if (eq == std::string::npos && k->type != KeyType::boolean)
+      throw InputError("--ground-option " + raw, "expected " + flag_of(key) + "=VALUE");
+    c->ground_schema.set_text(key, eq == std::string::npos ? "true" : t.substr(eq + 1), "ground_response " + flag_of(key));
+  }
+  c->vehicle.out = dirs.vehicle.string();
+  c->run_vehicle = !rc.has("vehicle.contact_forces_csv");
+  c->forces_csv = c->run_vehicle ? dirs.vehicle / "contact_forces.csv" : case_path(rc, "vehicle.contact_forces_csv");
+  c->ground.forces = c->forces_csv.string();
+  c->ground.out = dirs.ground.string();
+  c->post.receivers = (dirs.ground / "receivers.csv").string();
+  c->post.out = dirs.post.string();
+  return c;
+}
+
+void check_case(const RunCase& rc) {
+  if (rc.has("ground.route") && rc.text("ground.route") != "box")
+    case_error(rc, "ground.route",
+               rc.text("ground.route") == "hemisphere"
+                   ? "the hemisphere route (the mesher's tetrahedra) does not take the moving tyre loads yet: use "
+                     "route = \"box\" (lamb --mesh hemisphere runs it on Lamb's problem)"
+                   : "expected \"box\" or \"hemisphere\", got '" + rc.text("ground.route") + "'");
+  for (const char* id : {"vehicle.contact_forces_csv", "obstacle.profile_csv"}) {
+    if (!rc.has(id) || rc.text(id).empty()) continue;
+    const fs::path p = case_path(rc, id);
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) case_error(rc, id, "no such file '" + p.string() + "'");
+  }
+  if (rc.parameters.empty()) return;
+  const std::string model = rc.has("vehicle.model") ? rc.text("vehicle.model") : stages::VehicleStageCase().vehicle.model;
+  std::unique_ptr<vehicle::MultibodyModel> m;
+  try {
+    m = models::make_model(model);
+  } catch (const std::exception& e) {
+    case_error(rc, "vehicle.model", e.what());
+  }
+  for (const auto& [name, v] : rc.parameters) {
+    (void)v;
+    if (m->parameter_index(name) >= 0) continue;
+    RunCase tmp;
+    tmp.file = rc.file;
+    tmp.origins["vehicle.parameters." + name] =
+        rc.parameter_origins.count(name) ? rc.parameter_origins.at(name) : std::string("--param");
+    case_error(tmp, "vehicle.parameters." + name,
+               fmt::format("not a parameter of the model {} (truck_over_bump --list-params --model {})", model, model));
+  }
+}
+
+}  // namespace roadvib::pipeline

@@ -1,0 +1,53 @@
+// The whole-run case -> the typed cases of the three stages (through each stage's schema, key by key, with
+// the case file's line as each value's origin), and the checks that can be made before anything runs or is
+// written (files named by the case exist, model parameter names, the ground route).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "ground_stage.hpp"
+#include "post_stage.hpp"
+#include "roadvib/common/schema.hpp"
+#include "run_case.hpp"
+#include "vehicle_stage.hpp"
+
+namespace roadvib::pipeline {
+
+/// Where one run of the three stages writes (folders inside an OutputDir's staging area).
+struct StageDirs {
+  std::filesystem::path vehicle, ground, post;
+};
+
+/// The three stage cases of one run with their schemas (bound to them: not copyable or movable).
+struct StageCases {
+  StageCases();
+  StageCases(const StageCases&) = delete;
+  StageCases& operator=(const StageCases&) = delete;
+  stages::VehicleStageCase vehicle;
+  stages::GroundCase ground;
+  stages::PostCase post;
+  Schema vehicle_schema{"truck_over_bump", "vehicle"}, ground_schema{"ground_response", "ground"},
+      post_schema{"postprocess", "post"};
+  vehicle::ItemOrigin origin;        // model parameter -> "FILE:LINE"
+  std::filesystem::path forces_csv;  // the ground step's input (the vehicle stage's, or the case's re-run file)
+  bool run_vehicle = true;
+  Schema& schema(Stage s);
+  const Schema& schema(Stage s) const { return const_cast<StageCases*>(this)->schema(s); }
+};
+
+/// A path key of the case: relative paths in a case file are relative to that file's folder.
+std::filesystem::path case_path(const RunCase& rc, const std::string& id);
+
+/// The stage cases of `rc` writing into `dirs`; keys the case leaves unset keep the stage's default.
+std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs);
+
+/// An InputError for key `id` carrying the file and line where the case set it.
+[[noreturn]] void case_error(const RunCase& rc, const std::string& id, const std::string& message);
+
+/// Checks before any stage runs: the contact-force file of a re-run and the obstacle profile exist, every
+/// [vehicle.parameters] name is a parameter of the model, the ground route is one that runs.
+void check_case(const RunCase& rc);
+
+}  // namespace roadvib::pipeline

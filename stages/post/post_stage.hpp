@@ -1,0 +1,25 @@
+// The post-processing stage as a library call: its typed case, its schema (command line of postprocess, its
+// TOML case, the whole-run case's [post] section) and the run that writes ppv.csv, the filtered velocities,
+// spectra, one-third-octave levels and the plots.
+#pragma once
+
+#include <string>
+
+#include "roadvib/common/schema.hpp"
+#include "roadvib/post/receivers.hpp"
+
+namespace roadvib::stages {
+
+struct PostCase {
+  std::string receivers, out, distances = "auto";
+  post::PostOptions options;
+  bool pad_pow2 = false;
+};
+
+/// Binds every key of the post-processing stage to `c`.
+void post_schema(Schema& s, PostCase& c);
+
+/// Reads c.receivers and writes the results into c.out (everything is computed before the folder exists).
+void run_post_stage(const PostCase& c);
+
+}  // namespace roadvib::stages
