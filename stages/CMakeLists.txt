@@ -17,4 +17,8 @@ if(TARGET roadvib_sem)
   roadvib_stage_library(roadvib_stage_ground ground roadvib_sem)
   roadvib_stage_library(roadvib_pipeline pipeline roadvib_stage_vehicle roadvib_stage_ground roadvib_stage_post)
   target_link_libraries(roadvib_pipeline PRIVATE tomlplusplus::tomlplusplus)
+  if(TARGET roadvib_mesher)  # the mesher's schema in the case-file reference
+    target_link_libraries(roadvib_pipeline PRIVATE roadvib_mesher)
+    target_compile_definitions(roadvib_pipeline PRIVATE ROADVIB_HAS_MESHER)
+  endif()
 endif()

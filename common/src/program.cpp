@@ -21,10 +21,13 @@ int guarded(const std::string& name, const std::function<int()>& body) {
 }
 
 int stage_main(const std::string& name, const std::string& description, int argc, char** argv, Schema& schema,
-               const std::function<void(CLI::App&)>& extra, const std::function<int()>& run) {
+               const std::function<void(CLI::App&)>& extra, const std::function<int()>& run,
+               const std::string& case_table) {
   CLI::App app{description};
   std::string case_file;
-  app.add_option("--case", case_file, "TOML case file of " + name + " (keys: the option names in snake_case)");
+  app.add_option("--case", case_file,
+                 "TOML case file of " + name + " (keys: the option names in snake_case" +
+                     (case_table.empty() ? std::string(")") : ", in its [" + case_table + "] table)"));
   schema.add_to(app);
   if (extra) extra(app);
   try {
@@ -33,7 +36,7 @@ int stage_main(const std::string& name, const std::string& description, int argc
     return app.exit(e);
   }
   return guarded(name, [&] {
-    if (!case_file.empty()) schema.apply_toml(case_file);
+    if (!case_file.empty()) schema.apply_toml(case_file, case_table);
     schema.apply_command_line();
     return run();
   });

@@ -81,8 +81,12 @@ struct Schema::Entry {
   std::function<void(const Value&, const std::string& item)> set;
   std::function<std::optional<Value>()> get;
   std::function<void(const std::string&, const std::string& item)> set_text;
+  // Custom TOML forms (lists, arrays of tables): read from the node, written as TOML text.
+  std::function<void(const toml::node&, const std::string& item, const std::string& file)> read_node;
+  std::function<std::string()> toml_text;
+  std::function<std::string(const std::string& prefix)> toml_lines;  // add_toml: whole lines
   std::string raw;           // command-line text
-  bool flag = false, raw_flag = false;
+  bool flag = false, raw_flag = false, no_cli = false;
   CLI::Option* opt = nullptr;
   std::string origin;
 };
@@ -196,6 +200,124 @@ void Schema::add_text(const std::string& key, const std::string& help,
   push({key, case_id, KeyType::text, help, {}, true}, std::move(e));
 }
 
+void Schema::add(const std::string& key, unsigned& value, const std::string& help, const std::string& case_id) {
+  auto e = std::make_unique<Entry>();
+  auto put = [&value](std::int64_t v, const std::string& item) {
+    if (v < 0 || v > std::int64_t(0xffffffffu)) throw InputError(item, "expected an integer >= 0");
+    value = unsigned(v);
+  };
+  e->set = [put](const Value& v, const std::string& item) {
+    if (auto* i = std::get_if<std::int64_t>(&v)) return put(*i, item);
+    throw InputError(item, "expected an integer");
+  };
+  e->get = [&value] { return std::optional<Value>(std::int64_t(value)); };
+  e->set_text = [put](const std::string& t, const std::string& item) {
+    put(std::get<std::int64_t>(from_text(KeyType::integer, t, item)), item);
+  };
+  push({key, case_id, KeyType::integer, help, {}, false}, std::move(e));
+}
+
+namespace {
+
+std::vector<std::string> split_list(const std::string& t) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : t + ",")
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else if (c != ' ') {
+      cur += c;
+    }
+  return out;
+}
+
+}  // namespace
+
+void Schema::add(const std::string& key, std::vector<double>& value, const std::string& help, const std::string& case_id) {
+  auto e = std::make_unique<Entry>();
+  e->set_text = [&value](const std::string& t, const std::string& item) {
+    std::vector<double> v;
+    const auto parts = split_list(t);
+    for (std::size_t i = 0; i < parts.size(); ++i) v.push_back(parse_number(parts[i], fmt::format("{}[{}]", item, i)));
+    value = v;
+  };
+  e->set = [setter = e->set_text](const Value& v, const std::string& item) {
+    if (auto* s = std::get_if<std::string>(&v)) return setter(*s, item);
+    throw InputError(item, "expected a list of numbers");
+  };
+  e->get = [&value] {
+    std::string t;
+    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? "," : "") + exact(value[i]);
+    return std::optional<Value>(t);
+  };
+  e->read_node = [&value](const toml::node& n, const std::string& item, const std::string& file) {
+    const auto* a = n.as_array();
+    if (!a) throw InputError(item, "expected an array of numbers", file, node_line(n));
+    std::vector<double> v;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      auto x = (*a)[i].value<double>();
+      if (!x || !std::isfinite(*x))
+        throw InputError(fmt::format("{}[{}]", item, i), "expected a finite number", file, node_line((*a)[i]));
+      v.push_back(*x);
+    }
+    value = v;
+  };
+  e->toml_text = [&value] {
+    std::string t = "[";
+    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? ", " : "") + toml_value(value[i]);
+    return t + "]";
+  };
+  push({key, case_id, KeyType::text, help, {}, true}, std::move(e));
+}
+
+void Schema::add(const std::string& key, std::vector<std::string>& value, const std::string& help,
+                 const std::string& case_id) {
+  auto e = std::make_unique<Entry>();
+  e->set_text = [&value](const std::string& t, const std::string&) { value = split_list(t); };
+  e->set = [setter = e->set_text](const Value& v, const std::string& item) {
+    if (auto* s = std::get_if<std::string>(&v)) return setter(*s, item);
+    throw InputError(item, "expected a list of strings");
+  };
+  e->get = [&value] {
+    std::string t;
+    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? "," : "") + value[i];
+    return std::optional<Value>(t);
+  };
+  e->read_node = [&value](const toml::node& n, const std::string& item, const std::string& file) {
+    const auto* a = n.as_array();
+    if (!a) throw InputError(item, "expected an array of strings", file, node_line(n));
+    std::vector<std::string> v;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      auto x = (*a)[i].value_exact<std::string>();
+      if (!x) throw InputError(fmt::format("{}[{}]", item, i), "expected a string", file, node_line((*a)[i]));
+      v.push_back(*x);
+    }
+    value = v;
+  };
+  e->toml_text = [&value] {
+    std::string t = "[";
+    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? ", " : "") + toml_value(value[i]);
+    return t + "]";
+  };
+  push({key, case_id, KeyType::text, help, {}, true}, std::move(e));
+}
+
+void Schema::add_toml(const std::string& key, const std::string& help,
+                      std::function<void(const void*, const std::string&, const std::string&)> read,
+                      std::function<std::string(const std::string&)> write) {
+  auto e = std::make_unique<Entry>();
+  e->set = [key](const Value&, const std::string& item) { throw InputError(item, key + " is set in a case file only"); };
+  e->get = [] { return std::optional<Value>(); };
+  e->set_text = [key](const std::string&, const std::string& item) {
+    throw InputError(item, key + " is set in a case file only");
+  };
+  e->read_node = [read](const toml::node& n, const std::string& item, const std::string& file) { read(&n, item, file); };
+  e->toml_lines = write;
+  e->no_cli = true;
+  push({key, "", KeyType::text, help, {}, true}, std::move(e));
+}
+
 void Schema::add_table(const std::string& key, const std::string& flag, std::map<std::string, double>& values,
                        const std::string& help) {
   table_ = std::make_unique<Table>(Table{key, flag, help, &values, {}, nullptr});
@@ -227,10 +349,16 @@ void Schema::add_to(CLI::App& app) {
     auto& e = *entries_[i];
     const auto& k = info_[i];
     const std::string help = k.help + (k.case_id.empty() || k.case_id == k.key ? "" : " [case: " + k.case_id + "]");
+    if (e.no_cli) continue;
     if (e.flag)
       e.opt = app.add_flag(flag_of(k.key), e.raw_flag, help);
     else
-      e.opt = app.add_option(flag_of(k.key), e.raw, help)->default_str(k.default_text);
+      e.opt = app.add_option(flag_of(k.key), e.raw, help)
+                  ->default_str(k.default_text)
+                  ->type_name(k.structured           ? "LIST"
+                              : k.type == KeyType::number  ? "FLOAT"
+                              : k.type == KeyType::integer ? "INT"
+                                                           : "TEXT");
   }
   if (table_) table_->opt = app.add_option(table_->flag, table_->raw, table_->help + " (NAME=VALUE, repeatable)");
 }
@@ -255,17 +383,26 @@ void Schema::apply_command_line() {
     }
 }
 
-void Schema::apply_toml(const std::string& path) {
+void Schema::apply_toml(const std::string& path, const std::string& table) {
   case_file_ = path;
-  toml::table tbl;
+  toml::table root;
   try {
-    tbl = toml::parse_file(path);
+    root = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     throw InputError("case file", std::string(e.description()), path, static_cast<int>(e.source().begin.line));
   }
-  for (auto&& [k, node] : tbl) {
+  const toml::table* tp = &root;
+  if (!table.empty()) {
+    const toml::node* n = root.get(table);
+    if (!n) return;
+    tp = n->as_table();
+    if (!tp) throw InputError(table, "expected a table [" + table + "]", path, node_line(*n));
+  }
+  const std::string prefix = table.empty() ? "" : table + ".";
+  for (auto&& [k, node] : *tp) {
     const std::string key(k.str());
-    const int line = node_line(node);
+    const std::string item = prefix + key;
+    const int line = table.empty() ? node_line(node) : static_cast<int>(k.source().begin.line);
     if (table_ && key == table_->key) {
       auto* sub = node.as_table();
       if (!sub) throw InputError(key, "expected a table [" + key + "]", path, line);
@@ -281,9 +418,14 @@ void Schema::apply_toml(const std::string& path) {
       continue;
     }
     const KeyInfo* info = find(key);
-    if (!info) throw InputError(key, "unknown key of " + stage_ + " (see " + stage_ + " --help)", path, line);
+    if (!info) throw InputError(item, "unknown key of " + stage_ + " (see " + stage_ + " --help)", path, line);
     auto& e = entry(key);
     if (e.opt && e.opt->count() > 0) continue;  // the command line wins
+    if (e.read_node) {
+      e.read_node(node, item, path);
+      e.origin = fmt::format("{}:{}", path, line);
+      continue;
+    }
     std::optional<Value> v;
     switch (info->type) {
       case KeyType::number:
@@ -299,12 +441,13 @@ void Schema::apply_toml(const std::string& path) {
         if (auto x = node.value_exact<bool>()) v = *x;
         break;
     }
-    if (!v) throw InputError(key, std::string("expected ") + type_word(info->type), path, line);
-    if (auto* d = std::get_if<double>(&*v); d && !std::isfinite(*d)) throw InputError(key, "expected a finite number", path, line);
+    if (!v) throw InputError(item, std::string("expected ") + type_word(info->type), path, node_line(node));
+    if (auto* d = std::get_if<double>(&*v); d && !std::isfinite(*d))
+      throw InputError(item, "expected a finite number", path, node_line(node));
     try {
-      e.set(*v, key);
+      e.set(*v, item);
     } catch (const InputError& err) {
-      throw InputError(key, err.what(), path, line);
+      throw InputError(item, err.what(), path, node_line(node));
     }
     e.origin = fmt::format("{}:{}", path, line);
   }
@@ -336,10 +479,19 @@ int Schema::line_of(const std::string& table, const std::string& name) const {
   return it == lines_.end() ? 0 : it->second;
 }
 
-std::string Schema::to_toml() const {
+std::string Schema::to_toml(const std::string& table) const {
   std::ostringstream s;
-  for (std::size_t i = 0; i < info_.size(); ++i)
-    if (auto v = entries_[i]->get()) s << info_[i].key << " = " << toml_value(*v) << "\n";
+  if (!table.empty()) s << "[" << table << "]\n";
+  for (std::size_t i = 0; i < info_.size(); ++i) {
+    const auto& e = *entries_[i];
+    if (e.toml_lines) continue;
+    if (e.toml_text)
+      s << info_[i].key << " = " << e.toml_text() << "\n";
+    else if (auto v = e.get())
+      s << info_[i].key << " = " << toml_value(*v) << "\n";
+  }
+  for (const auto& e : entries_)
+    if (e->toml_lines) s << e->toml_lines(table.empty() ? "" : table + ".");
   if (table_) {
     s << "\n[" << table_->key << "]\n";
     for (const auto& [n, v] : *table_->values) s << n << " = " << toml_value(v) << "\n";

@@ -240,14 +240,14 @@ void run_ground_stage(const GroundCase& c) {
     Table full = res.recorder.table();
     const auto k = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / res.dt_s))) : 1;
     Table table;
-    for (std::size_t c = 0; c < full.columns.size(); ++c) {
+    for (std::size_t q = 0; q < full.columns.size(); ++q) {
       std::vector<double> col;
-      for (std::size_t i = 0; i + k <= full.data[c].size(); i += k) {
+      for (std::size_t i = 0; i + k <= full.data[q].size(); i += k) {
         double m = 0;
-        for (std::size_t j = 0; j < k; ++j) m += full.data[c][i + j];
+        for (std::size_t j = 0; j < k; ++j) m += full.data[q][i + j];
         col.push_back(m / double(k));
       }
-      table.add_column(full.columns[c], col);
+      table.add_column(full.columns[q], col);
     }
     for (double& t : table.data[0]) t += t0;
     write_csv(dir.file("receivers.csv"), table);

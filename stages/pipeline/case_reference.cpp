@@ -4,6 +4,9 @@
 #include <sstream>
 
 #include "run_case.hpp"
+#ifdef ROADVIB_HAS_MESHER
+#include "roadvib/mesh/mesh_io.hpp"
+#endif
 #include "stage_cases.hpp"
 
 namespace roadvib::pipeline {
@@ -23,7 +26,10 @@ std::string case_reference_markdown() {
   std::string section = "-";
   const char* stage_name[] = {"pipeline", "truck_over_bump", "ground_response", "postprocess"};
   for (const char* sec : {"", "vehicle", "obstacle", "road", "soil", "ground", "receivers", "post", "output"}) {
-    o << "### " << (*sec ? "[" + std::string(sec) + "]" : std::string("top level")) << "\n\n";
+    if (*sec)
+      o << "### [" << sec << "]\n\n";
+    else
+      o << "### top level\n\n";
     o << "| key | type | stage key | meaning |\n|---|---|---|---|\n";
     for (const auto& s : settings()) {
       if (s.section != sec) continue;
@@ -31,10 +37,12 @@ std::string case_reference_markdown() {
                          : s.type == ValueType::integer ? "integer"
                          : s.type == ValueType::boolean ? "boolean"
                                                         : "string";
-      o << "| `" << s.key << "` | " << type << " | "
-        << (s.stage == Stage::none ? std::string("(pipeline)")
-                                   : std::string(stage_name[int(s.stage)]) + " `" + s.stage_key + "`")
-        << " | " << s.help << " |\n";
+      o << "| `" << s.key << "` | " << type << " | ";
+      if (s.stage == Stage::none)
+        o << "(pipeline)";
+      else
+        o << stage_name[int(s.stage)] << " `" << s.stage_key << "`";
+      o << " | " << s.help << " |\n";
     }
     o << "\n";
   }
@@ -42,6 +50,12 @@ std::string case_reference_markdown() {
   o << "## Stage programs (`PROGRAM --case FILE`: flat keys; every key is also `--KEY` on the command line)\n\n";
   for (Stage st : {Stage::vehicle, Stage::ground, Stage::post})
     o << "### " << stage_name[int(st)] << "\n\n" << c.schema(st).reference_markdown() << "\n";
+#ifdef ROADVIB_HAS_MESHER
+  mesh::GroundMeshSpec spec;
+  Schema ms("mesh_ground", "mesh");
+  mesh::mesh_schema(ms, spec);
+  o << "### mesh_ground (keys in the case file's `[mesh]` table)\n\n" << ms.reference_markdown() << "\n";
+#endif
   return o.str();
 }
 

@@ -15,10 +15,11 @@ class App;
 
 namespace roadvib {
 
-/// Parses argv into `schema` (and the extra options `extra` adds to the app), applies --case, then calls
-/// `run`; returns the process exit code.
+/// Parses argv into `schema` (and the extra options `extra` adds to the app), applies --case (its keys at
+/// the top level, or in [case_table] if given), then calls `run`; returns the process exit code.
 int stage_main(const std::string& name, const std::string& description, int argc, char** argv, Schema& schema,
-               const std::function<void(CLI::App&)>& extra, const std::function<int()>& run);
+               const std::function<void(CLI::App&)>& extra, const std::function<int()>& run,
+               const std::string& case_table = {});
 
 /// Runs `body`, turning its exceptions into the exit-code convention above with "NAME: error: ..." on stderr.
 int guarded(const std::string& name, const std::function<int()>& body);

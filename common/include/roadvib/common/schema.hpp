@@ -49,6 +49,17 @@ class Schema {
   void add(const std::string& key, std::string& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, bool& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, std::optional<double>& value, const std::string& help, const std::string& case_id = {});
+  void add(const std::string& key, unsigned& value, const std::string& help, const std::string& case_id = {});
+  /// Lists: TOML arrays; "a,b,c" on the command line.
+  void add(const std::string& key, std::vector<double>& value, const std::string& help, const std::string& case_id = {});
+  void add(const std::string& key, std::vector<std::string>& value, const std::string& help,
+           const std::string& case_id = {});
+  /// A key read from its TOML node by `read(node, item, file)` (node: a const toml::node*; an array of tables,
+  /// for instance) and written back as TOML text by `write()` (whole lines, after the scalar keys); it has no
+  /// command-line form.
+  void add_toml(const std::string& key, const std::string& help,
+                std::function<void(const void* node, const std::string& item, const std::string& file)> read,
+                std::function<std::string(const std::string& prefix)> write);
   /// A key that reads and writes as text (command line, stage TOML) and is bound to any typed value by
   /// `parse(text, item)` (throws InputError naming `item`) and `format()`.
   void add_text(const std::string& key, const std::string& help,
@@ -62,8 +73,9 @@ class Schema {
   void add_to(CLI::App& app);
   void apply_command_line();
   /// Reads a stage case file (flat keys; unknown keys and wrong types are InputErrors with file:line).
-  /// Keys given on the command line keep their command-line value.
-  void apply_toml(const std::string& path);
+  /// Keys given on the command line keep their command-line value. With `table`, the keys are those of
+  /// the file's [table] (named "table.key" in errors) and the file's other tables are left to other readers.
+  void apply_toml(const std::string& path, const std::string& table = {});
 
   /// Sets a key from a typed value or from its command-line text; `origin` ("FILE:LINE" or the option)
   /// names it in later errors.
@@ -85,8 +97,8 @@ class Schema {
   /// The table key's name ("parameters"), or "" if the schema has none.
   std::string table_key() const;
 
-  /// The resolved case as the stage's TOML (every key, defaults filled in).
-  std::string to_toml() const;
+  /// The resolved case as the stage's TOML (every key, defaults filled in), under [table] if given.
+  std::string to_toml(const std::string& table = {}) const;
   /// `--flag=value` for every key with a value (the equivalent stage command, defaults included).
   std::vector<std::string> command_line() const;
   /// A Markdown table of the keys (key, whole-run place, type, default, help).

@@ -1,9 +1,10 @@
 // Output of a GroundMesh: a VTK XML unstructured grid that ParaView opens, the JSON mesh report,
-// and the [mesh] section of a TOML case file as a GroundMeshSpec.
+// and the schema of the mesher's inputs (the [mesh] section of a TOML case file, mesh_ground's options).
 #pragma once
 
 #include <filesystem>
 
+#include "roadvib/common/schema.hpp"
 #include "roadvib/mesh/ground_mesh.hpp"
 #include "roadvib/mesh/mesh_quality.hpp"
 
@@ -18,6 +19,10 @@ void write_vtu(const std::filesystem::path& path, const GroundMesh& m);
 /// with the exact values), min_dihedral_deg, median_edge_m (by region), face and node sets, seconds,
 /// peak_memory_mb.
 void write_report_json(const std::filesystem::path& path, const GroundMesh& m, const MeshStats& s);
+
+/// The mesher's schema: every input of `spec` as a key of a case file's [mesh] table and an option of
+/// mesh_ground.
+void mesh_schema(Schema& s, GroundMeshSpec& spec);
 
 /// Reads the [mesh] table of a TOML case file over `base` (the defaults). Unknown keys, wrong types:
 /// InputError with file and line. A file without [mesh] gives `base`.
