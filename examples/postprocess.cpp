@@ -52,9 +52,11 @@ void apply_distances(PostResult& r, const std::string& spec) {
 void plot_ppv(const std::filesystem::path& png, const PostResult& r) {
   bool dist = true;
   for (const auto& rr : r.receivers) dist = dist && rr.distance_m.has_value();
-  PlotPanel p{"PPV of the high-passed velocity; DIN 4150-3 Table 1 at each receiver's dominant frequency",
-              dist ? "distance from the wheel path [m]" : "receiver (column order)", "PPV [mm/s]", {}, false, true};
-  const char* names[4] = {"free-field PPV x", "free-field PPV y", "free-field PPV z", "free-field PPV vector sum"};
+  PlotPanel p{"PPV of the high-passed velocity (free field); DIN 4150-3 Table 1 at each receiver's dominant frequency",
+              dist ? "distance from the wheel path (m)" : "receiver (column order)", "PPV (mm/s)", {}, false, true};
+  p.markers = true;  // one point per receiver; a guideline value may exist at one receiver only
+  p.key_rows = 4;  // the PPV in one column of the legend, the guideline values in the next
+  const char* names[4] = {"PPV x", "PPV y", "PPV z", "PPV vector sum"};
   for (int c = 0; c < 4; ++c) {
     PlotSeries s{names[c], {}, {}};
     for (std::size_t i = 0; i < r.receivers.size(); ++i) {
@@ -65,20 +67,21 @@ void plot_ppv(const std::filesystem::path& png, const PostResult& r) {
     if (!s.x.empty()) p.series.push_back(s);  // log axis: a component that is zero everywhere is left out
   }
   for (auto cls : {BuildingClass::commercial, BuildingClass::dwellings, BuildingClass::sensitive}) {
-    PlotSeries s{"DIN 4150-3 guideline (at foundations), " + building_class_name(cls), {}, {}};
+    PlotSeries s{"guideline, " + building_class_name(cls), {}, {}, true};
     for (std::size_t i = 0; i < r.receivers.size(); ++i) {
       const double g = guideline_mm_s(cls, r.receivers[i].dominant_frequency_hz);
       if (std::isfinite(g)) s.x.push_back(dist ? *r.receivers[i].distance_m : static_cast<double>(i)), s.y.push_back(g);
     }
     if (!s.x.empty()) p.series.push_back(s);
   }
-  plot_png(png, "PPV against distance: guideline (at foundations) beside free-field PPV", {p}, 1100, 500);
+  plot_png(png, "PPV against distance: free-field PPV (solid) beside the DIN 4150-3 guideline values for foundations (dashed)",
+           {p}, 1000, 560);
 }
 
 /// Time histories and spectra of one receiver (the layout of the paper's Fig. 6).
 void plot_receiver(const std::filesystem::path& png, const PostResult& r, const ReceiverResult& rr) {
-  PlotPanel th{"velocity (high-passed)", "t [s]", "v [mm/s]", {}, false, false};
-  PlotPanel sp{"amplitude spectrum", "f [Hz]", "|V(f)| [mm/s]", {}, false, false};
+  PlotPanel th{"velocity (high-passed)", "time (s)", "velocity (mm/s)", {}, false, false};
+  PlotPanel sp{"amplitude spectrum of the velocity", "frequency (Hz)", "amplitude |V(f)| (mm/s)", {}, false, false};
   const char* axis[3] = {"x", "y", "z"};
   for (int c = 0; c < 3; ++c) {
     PlotSeries s{fmt::format("v{}", axis[c]), r.t_s, rr.v_m_s[c]};

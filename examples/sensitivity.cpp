@@ -47,9 +47,10 @@ void set_lead(PlannedScenario& p) {
 
 void plot_fig7(const std::filesystem::path& png, const std::vector<PlannedScenario>& plan,
                const std::vector<PipelineResult>& res) {
-  PlotPanel shape{"(a) obstacle shape: PPV_z = max |v_z| (free field)", "distance from the wheel path [m]", "PPV_z [mm/s]",
+  PlotPanel shape{"(a) obstacle shape: PPV_z = max |v_z| (free field)", "distance from the wheel path (m)", "PPV_z (mm/s)",
                   {}, false, true};
-  PlotPanel speed{"(b) speed, base obstacle", "distance from the wheel path [m]", "PPV_z [mm/s]", {}, false, true};
+  PlotPanel speed{"(b) speed, base obstacle", "distance from the wheel path (m)", "PPV_z (mm/s)", {}, false, true};
+  shape.markers = speed.markers = true;  // one point per receiver
   std::vector<double> other_speeds;
   for (const auto& p : plan)
     if (!p.base_obstacle) other_speeds.push_back(p.speed_km_h);
@@ -64,7 +65,7 @@ void plot_fig7(const std::filesystem::path& png, const std::vector<PlannedScenar
   std::vector<PlotPanel> panels;
   for (auto* p : {&shape, &speed})
     if (!p->series.empty()) panels.push_back(*p);
-  if (!panels.empty()) plot_png(png, "PPV against distance (the paper's Fig. 7); free field", panels, 1100, 420);
+  if (!panels.empty()) plot_png(png, "PPV against distance (the paper's Fig. 7); free field", panels, 1000, 440);
 }
 
 std::vector<std::string> parse_list(const std::string& text) {

@@ -76,9 +76,9 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   const auto& c = r.result.contact;
   const auto& t = c.data[0];
   const int naxle = static_cast<int>(r.result.static_load_N.size());
-  PlotPanel total{"Contact force per axle (static + dynamic)", "t [s]", "F [kN]", {}};
-  PlotPanel dyn{"Dynamic part of the contact force", "t [s]", "F_dynamic [kN]", {}};
-  PlotPanel road{"Road height under each axle", "t [s]", "h [mm]", {}};
+  PlotPanel total{"Contact force per axle (static + dynamic)", "time (s)", "force (kN)", {}};
+  PlotPanel dyn{"Dynamic part of the contact force", "time (s)", "dynamic force (kN)", {}};
+  PlotPanel road{"Road height under each axle", "time (s)", "road height (mm)", {}};
   for (int i = 1; i <= naxle; ++i) {
     const auto& F = c.data[c.column(fmt::format("F_axle{}_N", i))];
     const auto& Fd = c.data[c.column(fmt::format("F_dynamic_axle{}_N", i))];
@@ -94,7 +94,7 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
     road.series.push_back(std::move(h));
   }
   plot_png(out.file("contact_forces.png"),
-           fmt::format("{} at {:g} km/h, {} tyre: {}", r.model.name(), r.vcase.speed_kmh, r.vcase.tyre,
+           fmt::format("{} at {:g} km/h, {} tyre\n{}", r.model.name(), r.vcase.speed_kmh, r.vcase.tyre,
                        r.prepared.profile->describe()),
            {total, dyn, road});
 }
