@@ -1,37 +1,90 @@
 // Surface or volume snapshots of the spectral-element box as VTU + PVD (see the header).
 #include "roadvib/sem/box_snapshots.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace roadvib::sem {
 
 BoxSnapshots::BoxSnapshots(const ElasticBox& box, OutputDir& dir, Part part, int every_steps, std::string name)
-    : box_(box), dir_(dir), part_(part), every_(every_steps), name_(std::move(name)) {
+    : box_(box), dir_(dir), every_(every_steps), name_(std::move(name)) {
   if (every_ <= 0) return;
-  const BoxGrid& g = box.grid();
-  const auto xs = node_coordinates(g.x_m, box.gll()), ys = node_coordinates(g.y_m, box.gll()),
-             zs = node_coordinates(g.z_m, box.gll());
-  const std::size_t nx = g.nxn(), ny = g.nyn(), nz = part == Part::surface ? 1 : g.nzn();
-  const std::size_t z0 = part == Part::surface ? g.nzn() - 1 : 0;
+  if (part == Part::surface)
+    build_surface();
+  else
+    build_volume();
+}
+
+void BoxSnapshots::build_volume() {
+  const BoxGrid& g = box_.grid();
+  const auto xs = node_coordinates(g.x_m, box_.gll()), ys = node_coordinates(g.y_m, box_.gll()),
+             zs = node_coordinates(g.z_m, box_.gll());
+  const std::size_t nx = g.nxn(), ny = g.nyn(), nz = g.nzn();
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i) {
-        nodes_.push_back(g.node(i, j, z0 + k));
-        points_.push_back({xs[i], ys[j], zs[z0 + k]});
+        nodes_.push_back(g.node(i, j, k));
+        points_.push_back({xs[i], ys[j], zs[k]});
       }
-  auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return i + nx * (j + ny * k); };
-  if (part == Part::surface) {
+  for (std::size_t k = 0; k + 1 < nz; ++k)
     for (std::size_t j = 0; j + 1 < ny; ++j)
-      for (std::size_t i = 0; i + 1 < nx; ++i)
-        cells_.add(vtk::CellType::quad, {id(i, j, 0), id(i + 1, j, 0), id(i + 1, j + 1, 0), id(i, j + 1, 0)});
-  } else {
-    for (std::size_t k = 0; k + 1 < nz; ++k)
-      for (std::size_t j = 0; j + 1 < ny; ++j)
-        for (std::size_t i = 0; i + 1 < nx; ++i)
-          cells_.add(vtk::CellType::hexahedron, {id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-                                                 id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
-                                                 id(i, j + 1, k + 1)});
-  }
+      for (std::size_t i = 0; i + 1 < nx; ++i) {
+        const std::size_t a = g.node(i, j, k), b = g.node(i, j, k + 1);
+        cells_.add(vtk::CellType::hexahedron, {a, a + 1, a + 1 + nx, a + nx, b, b + 1, b + 1 + nx, b + nx});
+      }
+}
+
+void BoxSnapshots::build_surface() {
+  const BoxGrid& g = box_.grid();
+  const std::size_t n = std::size_t(g.order), nex = g.nex(), ney = g.ney(), nxn = g.nxn(), nyn = g.nyn();
+  // Node level along z of each element column's top face (its topmost non-void element); -1: all void.
+  std::vector<long> top(nex * ney, -1);
+  for (std::size_t ey = 0; ey < ney; ++ey)
+    for (std::size_t ex = 0; ex < nex; ++ex)
+      for (std::size_t ez = g.nez(); ez-- > 0;)
+        if (!box_.is_void(g.element(ex, ey, ez))) {
+          top[ex + nex * ey] = long((ez + 1) * n);
+          break;
+        }
+  std::vector<std::array<std::size_t, 4>> quads;  // grid nodes, counter-clockwise seen from outside
+  for (std::size_t j = 0; j + 1 < nyn; ++j)
+    for (std::size_t i = 0; i + 1 < nxn; ++i) {
+      const long k = top[i / n + nex * (j / n)];
+      if (k < 0) continue;
+      const auto kk = std::size_t(k);
+      quads.push_back({g.node(i, j, kk), g.node(i + 1, j, kk), g.node(i + 1, j + 1, kk), g.node(i, j + 1, kk)});
+    }
+  // Vertical faces where neighbouring columns end at different heights, facing the lower column (an all-void
+  // column counts as ending at the box's bottom).
+  auto level = [&](std::size_t ex, std::size_t ey) { return std::size_t(std::max(0L, top[ex + nex * ey])); };
+  // Quads of one face between levels a and b; node_at(s, k) in its order faces the side named at the call,
+  // as_is: the lower column lies on that side (else the order is reversed).
+  auto side = [&](std::size_t a, std::size_t b, bool as_is, auto&& node_at, std::size_t along0) {
+    for (std::size_t s = along0; s < along0 + n; ++s)
+      for (std::size_t k = std::min(a, b); k < std::max(a, b); ++k) {
+        std::array<std::size_t, 4> q{node_at(s, k), node_at(s + 1, k), node_at(s + 1, k + 1), node_at(s, k + 1)};
+        if (!as_is) std::swap(q[1], q[3]);
+        quads.push_back(q);
+      }
+  };
+  for (std::size_t ey = 0; ey < ney; ++ey)
+    for (std::size_t ex = 0; ex + 1 < nex; ++ex) {  // plane x = x_m[ex + 1]; (s, k) = (y, z) has normal +x
+      const std::size_t a = level(ex, ey), b = level(ex + 1, ey), i = (ex + 1) * n;
+      if (a != b) side(a, b, b < a, [&](std::size_t j, std::size_t k) { return g.node(i, j, k); }, ey * n);
+    }
+  for (std::size_t ey = 0; ey + 1 < ney; ++ey)
+    for (std::size_t ex = 0; ex < nex; ++ex) {  // plane y = y_m[ey + 1]; (s, k) = (x, z) has normal -y
+      const std::size_t a = level(ex, ey), b = level(ex, ey + 1), j = (ey + 1) * n;
+      if (a != b) side(a, b, a < b, [&](std::size_t i, std::size_t k) { return g.node(i, j, k); }, ex * n);
+    }
+  for (const auto& q : quads) nodes_.insert(nodes_.end(), q.begin(), q.end());
+  std::sort(nodes_.begin(), nodes_.end());
+  nodes_.erase(std::unique(nodes_.begin(), nodes_.end()), nodes_.end());
+  const auto xs = node_coordinates(g.x_m, box_.gll()), ys = node_coordinates(g.y_m, box_.gll()),
+             zs = node_coordinates(g.z_m, box_.gll());
+  for (std::size_t nd : nodes_) points_.push_back({xs[nd % nxn], ys[(nd / nxn) % nyn], zs[nd / (nxn * nyn)]});
+  auto id = [&](std::size_t nd) { return std::size_t(std::lower_bound(nodes_.begin(), nodes_.end(), nd) - nodes_.begin()); };
+  for (const auto& q : quads) cells_.add(vtk::CellType::quad, {id(q[0]), id(q[1]), id(q[2]), id(q[3])});
 }
 
 void BoxSnapshots::record(const ExplicitStepper& s) {

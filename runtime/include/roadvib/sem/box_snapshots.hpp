@@ -1,10 +1,17 @@
-// Wavefield snapshots of the spectral-element box for ParaView (issue 4, item 4): every N steps the
-// displacement and velocity on the GLL nodes, either of the free surface (quads between neighbouring GLL
-// nodes) or of the whole model (hexahedra between neighbouring GLL nodes), as VTU files under
-// DIR/snapshots/ and a PVD collection DIR/<name>.pvd with their times.
+// Wavefield snapshots of the spectral-element box for ParaView: every N steps the displacement and velocity
+// on the GLL nodes, either of the free surface or of the whole model (hexahedra between neighbouring GLL
+// nodes), as VTU files under DIR/snapshots/ and a PVD collection DIR/<name>.pvd with their times.
+//
+// The free surface is the model's own, not a plane of the box: for each column of elements in x-y, the top
+// face of its topmost non-void element (the road's top on the road strip, the soil surface z = 0 beside
+// it), and the vertical faces where neighbouring columns end at different heights (the road's sides), all
+// as quads between neighbouring GLL nodes. A box without void elements gives the plane of its top face.
+// The box's outer faces (absorbing or symmetry planes) are not part of it.
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/common/vtk_series.hpp"
@@ -22,11 +29,17 @@ class BoxSnapshots {
   /// Writes DIR/<name>.pvd (call once at the end; nothing if no snapshot was taken).
   void finish();
   std::size_t count() const { return series_.size(); }
+  /// The grid nodes written (BoxGrid::node numbering, ascending), their coordinates and the cells on them.
+  const std::vector<std::size_t>& nodes() const { return nodes_; }
+  const std::vector<std::array<double, 3>>& points_m() const { return points_; }
+  const vtk::Cells& cells() const { return cells_; }
 
  private:
+  void build_surface();
+  void build_volume();
+
   const ElasticBox& box_;
   OutputDir& dir_;
-  Part part_;
   int every_;
   std::string name_;
   long calls_ = 0;
