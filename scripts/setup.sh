@@ -13,6 +13,7 @@ packages=(
   libfftw3-dev                     # spectra
   nlohmann-json3-dev               # JSON reports
   gnuplot-nox fonts-dejavu-core    # PNG plots (and a font for their labels)
+  python3-vtk9                     # tests: the VTU/PVD snapshots read back by VTK's own readers
 )
 missing=()
 for p in "${packages[@]}"; do

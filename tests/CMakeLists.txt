@@ -17,6 +17,21 @@ function(roadvib_add_gtest name)
                        ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
+# A python3 with VTK's own readers and filters (Debian's python3-vtk9, installed by scripts/setup.sh): the
+# tests that read the project's VTU/PVD files back with VTK are registered only where it exists.
+set(ROADVIB_VTK_PYTHON "")
+find_program(ROADVIB_PATH_PYTHON3 python3)
+foreach(py ${ROADVIB_PATH_PYTHON3} /usr/bin/python3)
+  if(NOT ROADVIB_VTK_PYTHON AND EXISTS "${py}")
+    execute_process(COMMAND ${py} -c "import vtkmodules.vtkIOXML, vtkmodules.vtkFiltersVerdict, vtkmodules.vtkFiltersCore"
+                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(ROADVIB_VTK_PYTHON "${py}")
+    endif()
+  endif()
+endforeach()
+message(STATUS "tests: python3 with VTK: '${ROADVIB_VTK_PYTHON}'")
+
 file(GLOB areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(d ${areas})
   if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)

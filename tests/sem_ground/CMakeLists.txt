@@ -9,3 +9,12 @@ if(TARGET ground_response AND TARGET truck_over_bump)
                              TRUCK_EXE="$<TARGET_FILE:truck_over_bump>")
   add_dependencies(test_ground_response_cli ground_response truck_over_bump)
 endif()
+# The surface snapshots read back by VTK (python3-vtk9, ROADVIB_VTK_PYTHON from tests/CMakeLists.txt).
+if(TARGET ground_response AND TARGET truck_over_bump AND ROADVIB_VTK_PYTHON)
+  find_package(nlohmann_json REQUIRED)
+  roadvib_add_gtest(test_surface_snapshot_vtk SOURCES test_surface_snapshot_vtk.cpp
+                    LIBS roadvib_common nlohmann_json::nlohmann_json LABELS sem)
+  target_compile_definitions(test_surface_snapshot_vtk PRIVATE GROUND_RESPONSE_EXE="$<TARGET_FILE:ground_response>"
+                             TRUCK_EXE="$<TARGET_FILE:truck_over_bump>" ROADVIB_VTK_PYTHON="${ROADVIB_VTK_PYTHON}")
+  add_dependencies(test_surface_snapshot_vtk ground_response truck_over_bump)
+endif()
