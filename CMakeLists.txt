@@ -1,6 +1,7 @@
 # roadvib: ground vibration from a heavy vehicle crossing a road obstacle.
 # Top-level build: common utilities, the GiNaC code generator, generated vehicle models,
-# the runtime (vehicle step, later the ground step), the CGAL mesher, examples, tests, benchmarks.
+# the runtime (vehicle and ground steps, post-processing), the CGAL mesher, the pipeline stages, examples,
+# tests, benchmarks.
 cmake_minimum_required(VERSION 3.25)
 project(roadvib VERSION 0.1.0 LANGUAGES CXX)
 

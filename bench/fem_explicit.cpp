@@ -1,7 +1,7 @@
 // Explicit central difference with stiffness-proportional damping C = beta K: wall time of the lagged
 // scheme (a) at its reduced limit 2/omega (sqrt(1 + xi^2) - xi) against the Chebyshev-implicit scheme (b)
 // at ~0.9 x the undamped limit, on a 3D scalar spring lattice (7-point stencil, 24^3 DOFs) with a thin stiff
-// top layer that sets omega_max (as the asphalt does, methods.md section 9), beta from 5 % damping at the
+// top layer that sets omega_max (as the asphalt does over the soil), beta from 5 % damping at the
 // load's frequency, under a Ricker point load resolved in the soft bulk, and each one's relative L2 error of a receiver's displacement against a
 // reference run (lagged scheme at a quarter of the smaller step; its first-order damping error is 4x smaller).
 // Not run by CTest.

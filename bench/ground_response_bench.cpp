@@ -1,5 +1,5 @@
-// bench_ground_response: the issue-5 benchmark. The paper's ground model (layered soil and road of
-// shared/reference/validation-case.md, receivers every metre from 0 to 24 m) under the truck's tyre loads
+// bench_ground_response: the ground-step benchmark. The paper's ground model (layered soil and road with the
+// representative data of the validation case, receivers every metre from 0 to 24 m) under the truck's tyre loads
 // over the 1.7 m x 54 mm plateau at 30 km/h, for the time the truck needs to cross the plateau plus the
 // waves' travel past 24 m (ground_response's default window), at f_max = 50 Hz. Runs the two stage
 // executables (truck_over_bump, ground_response) as child processes and prints, from ground_response's
@@ -20,7 +20,7 @@
 
 int main(int argc, char** argv) {
   using namespace roadvib;
-  CLI::App app{"bench_ground_response: the paper's ground model at 50 Hz under the truck's loads (issue 5 benchmark)"};
+  CLI::App app{"bench_ground_response: the paper's ground model at 50 Hz under the truck's loads"};
   std::string out = "/tmp/roadvib_bench_ground";
   double fmax = 50, duration = 0, speed = 30;
   bool no_lts = false;

@@ -1,4 +1,4 @@
-# Full-size Lamb benchmark (issue 4): spectral-element box and the mesher's tet4/tet10 hemisphere, implicit and
+# Full-size Lamb benchmark: spectral-element box and the mesher's tet4/tet10 hemisphere, implicit and
 # explicit; prints DOFs, factor nonzeros, memory, time per step, total and the closed-form error (not run by CTest).
 if(TARGET roadvib_sem AND TARGET roadvib_hemisphere)
   roadvib_add_bench(bench_lamb SOURCES lamb_bench.cpp ${PROJECT_SOURCE_DIR}/examples/lamb/lamb_error.cpp

@@ -1,4 +1,4 @@
-// bench_lamb: the full-size Lamb benchmark of issue 4 (Cs = 150 m/s, Cp = 300 m/s, rho = 1900 kg/m^3, Ricker
+// bench_lamb: the full-size Lamb benchmark (Cs = 150 m/s, Cp = 300 m/s, rho = 1900 kg/m^3, Ricker
 // f0 = 15 Hz, receivers at 8, 16, 24 m, 0-0.35 s), for the spectral-element box (order 4, explicit) at several
 // element sizes and for the mesher's hemisphere with tet4 / tet10, implicit and explicit. Prints, per run:
 // DOFs, nonzeros of the factor (implicit), peak memory, time per step, total wall time (mesh/setup included)
@@ -12,8 +12,7 @@
 //                                                    #          tet4-implicit:H | tet4-explicit:H  (H: element edge, m)
 //                                                    #   tet10-explicit-lumped:H (HRZ diagonal mass; tet10-explicit:
 //                                                    #   consistent mass with conjugate gradients, the default;
-//                                                    #   ~5x the cost per simulated second of the HRZ run: at
-//                                                    #   2 m, 1.2 M unknowns, an estimated ~30 min on 1 core)
+//                                                    #   ~5x the cost per simulated second of the HRZ run)
 #include <chrono>
 #include <cstdio>
 #include <fmt/format.h>
@@ -98,7 +97,7 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("bench_lamb: Lamb's problem, Cs 150, Cp 300 m/s, rho 1900 kg/m^3, Ricker 15 Hz, receivers 8/16/24 m, "
-              "0-0.35 s\nSPECFEM3D on this machine (issue 4): ~8 %% in 6 s (4 m), 1.7 %% in 33 s (2.67 m), 0.9 %% in 99 s (2 m)\n");
+              "0-0.35 s\nSPECFEM3D on this machine: ~8 %% in 6 s (4 m), 1.7 %% in 33 s (2.67 m), 0.9 %% in 99 s (2 m)\n");
   std::fflush(stdout);
   const std::vector<std::string> runs{"sem:4",           "sem:3.2",          "sem:2.667",       "sem:2",
                                       "sem-full:2.667",  "tet10-implicit:2", "tet10-explicit:2", "tet4-explicit:1"};

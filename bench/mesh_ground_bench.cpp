@@ -1,6 +1,6 @@
 // bench_mesh_ground: meshes the paper's default model (R = 30 m, 1 m / 0.3 m tetrahedra, 0.8 m prism
 // shell, 40 m road) and prints wall time, peak resident memory and mesh figures (target: < 30 s and
-// < 2 GiB on 2 cores, issue 3). --parallel uses CGAL's Parallel_tag (TBB); run it as its own process,
+// < 2 GiB on 2 cores). --parallel uses CGAL's Parallel_tag (TBB); run it as its own process,
 // since the peak memory is the process's.
 #include <CLI/CLI.hpp>
 #include <cstdio>

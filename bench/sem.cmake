@@ -1,4 +1,2 @@
 # Spectral-element brick kernel: time of one stiffness product per element and per DOF (not run by CTest).
-if(TARGET roadvib_sem)
-  roadvib_add_bench(bench_sem_kernel SOURCES sem_kernel.cpp LIBS roadvib_sem fmt::fmt)
-endif()
+roadvib_add_bench(bench_sem_kernel SOURCES sem_kernel.cpp LIBS roadvib_sem fmt::fmt)

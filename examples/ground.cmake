@@ -1,4 +1,4 @@
-# Ground-step examples (issue 4): lamb, the point-load mode verified on Lamb's problem (spectral-element box
+# Ground-step examples: lamb, the point-load mode verified on Lamb's problem (spectral-element box
 # by default, the mesher's hemisphere as an option), with the closed-form check of tests/reference.
 if(TARGET roadvib_sem AND TARGET roadvib_hemisphere)
   roadvib_add_example(lamb SOURCES ${CMAKE_CURRENT_LIST_DIR}/lamb/lamb.cpp ${CMAKE_CURRENT_LIST_DIR}/lamb/lamb_error.cpp

@@ -1,4 +1,4 @@
-# Ground step of the paper's model (issue 5): moving tyre loads on the layered road and soil (runtime/sem).
+# Ground step of the paper's model: moving tyre loads on the layered road and soil (runtime/sem).
 if(TARGET roadvib_sem)
   find_package(nlohmann_json REQUIRED)
   roadvib_add_example(ground_response SOURCES ${CMAKE_CURRENT_LIST_DIR}/ground_response/ground_response.cpp

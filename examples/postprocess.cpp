@@ -1,4 +1,4 @@
-// postprocess: the post-processing stage of roadvib on its own (issue 6, item 3). Reads the ground
+// postprocess: the post-processing stage of roadvib on its own. Reads the ground
 // step's receivers.csv (t_s, then NAME_ux_m ... NAME_vx_m_s, NAME_vy_m_s, NAME_vz_m_s ... per receiver),
 // high-passes the FEM velocities (zero-phase Butterworth, paper section 4), and writes PPV per component
 // and vector sum with the dominant frequency and DIN 4150-2 KB_Fmax (ppv.csv), the filtered velocities,

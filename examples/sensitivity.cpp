@@ -3,7 +3,7 @@
 // trapezoid 60 km/h, and a speed sweep of the trapezoid) runs the three stages into DIR/<scenario>/
 // (vehicle, ground, post, resolved_case.toml), from the same whole-run case as validation (--case).
 //
-// Sample runs (quick default: coarse ground, a few minutes on 2 cores; --full: the paper's 50 Hz, long):
+// Sample runs (quick default: coarse ground, resolved to 12 Hz; --full: the paper's 50 Hz, long):
 //   ./build/default/examples/sensitivity --out results/sensitivity
 //   ./build/default/examples/sensitivity --case examples/cases/sensitivity.toml --out results/sens
 // Writes DIR/ppv_vs_distance.csv (distance_m, then <scenario>_ppv_z_mm_s per scenario (PPV = max |v_z|, paper
@@ -32,7 +32,7 @@ using nlohmann::json;
 
 namespace {
 
-// The quick default: a coarse ground (resolved to this frequency) so that the whole set runs in minutes.
+// The quick default: a coarse ground (resolved to this frequency) so that the whole set runs fast.
 constexpr double kQuickFmax_hz = 12.0;
 
 /// ground_response starts when the front axle is lead_m before the obstacle and switches the loads on over

@@ -1,8 +1,8 @@
-// validation: the two-step pipeline end to end on the paper's validation case (issue 6): the truck at
+// validation: the two-step pipeline end to end on the paper's validation case: the truck at
 // 30 km/h over the 1.7 m x 54 mm trapezoidal plateau (vehicle step) -> contact forces -> the layered road
 // and soil (ground step) -> receivers every metre from 0 to 24 m -> post-processing (PPV, spectra, DIN 4150).
 //
-// Sample runs (quick default: ground resolution 15 Hz, a few minutes on 2 cores; --full: the paper's 50 Hz):
+// Sample runs (quick default: ground resolution 15 Hz; --full: the paper's 50 Hz):
 //   ./build/default/examples/validation --out results/validation
 //   ./build/default/examples/validation --case examples/cases/validation.toml --speed-kmh 60 --out results/v60
 // The whole-run case (--case, run_case.hpp) is translated into the options of the three stage programs; the

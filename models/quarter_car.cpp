@@ -1,6 +1,6 @@
 // models/quarter_car.cpp — quarter car: a sprung mass on a suspension over an unsprung mass (wheel) on a
 // tyre, both moving vertically; the forward position x and the wheel spin are imposed (constant speed).
-// Data: one front corner of the validation truck (validation-case.md, representative values).
+// Data: one front corner of the validation truck (representative values, not the measured truck).
 #include "roadvib/codegen/model.hpp"
 
 int main(int argc, char** argv) {

@@ -2,7 +2,7 @@
 // case): car body in bounce and pitch on front and rear suspensions over two unsprung axles on tyres.
 // Master DoF imposed: the front axle position x = x0 + v t and both wheel spins (x - x0) / R0; slave DoF
 // free: body bounce z_body_m, pitch theta_body_rad (about +y, x forward, z up: positive = nose down),
-// axle bounces z_axle1_m (front), z_axle2_m (rear). Data: validation-case.md.
+// axle bounces z_axle1_m (front), z_axle2_m (rear). Data: the validation case's representative truck.
 #include <cstdio>
 
 #include "roadvib/codegen/model.hpp"

@@ -3,14 +3,9 @@
 #   roadvib_tyre    tyre-road contact models over a profile
 #   roadvib_vehicle integration of generated multibody models with force elements
 #   roadvib_fem     the ground step's finite element core (materials, CHOLMOD, time stepping)
+#   roadvib_sem, roadvib_hemisphere, roadvib_post: the two ground-step routes and the post-processing (below)
 function(roadvib_runtime_layer name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
-  if(NOT srcs)  # a layer without sources yet is header-only
-    add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-    target_link_libraries(${name} INTERFACE roadvib_common Eigen3::Eigen fmt::fmt ${ARGN})
-    return()
-  endif()
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PUBLIC roadvib_common Eigen3::Eigen fmt::fmt ${ARGN})
@@ -31,10 +26,10 @@ target_include_directories(roadvib_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 # Ground step on a box of spectral elements (explicit, matrix-free; no mesher needed), threads by OpenMP.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 roadvib_runtime_layer(roadvib_sem sem roadvib_fem OpenMP::OpenMP_CXX)
-# Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode (issue 4).
+# Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode.
 if(ROADVIB_BUILD_MESHER)
   roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_element_kernels roadvib_mesher)
 endif()
-# Post-processing of receiver histories (issue 6, item 3): filters, PPV, spectra (FFTW), DIN 4150 values.
+# Post-processing of receiver histories: filters, PPV, spectra (FFTW), DIN 4150 values.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 roadvib_runtime_layer(roadvib_post post PkgConfig::FFTW3)

@@ -6,7 +6,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libginac-dev libcln-dev          # symbolic code generator
   libeigen3-dev                    # dense and sparse linear algebra
-  libsuitesparse-dev libopenblas-dev  # CHOLMOD over OpenBLAS (4x faster than reference BLAS)
+  libsuitesparse-dev libopenblas-dev  # CHOLMOD over OpenBLAS (an optimised BLAS, not the reference one)
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev  # ground mesher (TBB: CGAL Parallel_tag)
   libtomlplusplus-dev libcli11-dev libfmt-dev  # case files, options, formatting
   libgtest-dev libexpat1-dev       # tests (expat: XML check of the VTU snapshots)

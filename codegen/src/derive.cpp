@@ -1,7 +1,7 @@
-// Symbolic derivation (derive.hpp). Formulas: methods.md section 1 and the EasyDyn manual
-// (Verlinden, Kouroussis, Conti): kinematics composed along the transformation chain, angular velocity
-// accumulated as R_before * axis * d(angle)/dt for every elementary rotation (exact, no trigonometric
-// simplification needed), residual by the virtual power principle
+// Symbolic derivation (derive.hpp). Formulas: EasyDyn (Verlinden, Ben Fekih and Kouroussis, Theor. Appl.
+// Mech. Lett. 3 (2013); the EasyDyn manual, Verlinden, Kouroussis, Conti): kinematics composed along the
+// transformation chain, angular velocity accumulated as R_before * axis * d(angle)/dt for every elementary
+// rotation (exact, no trigonometric simplification needed), residual by the virtual power principle
 //   r_j = sum_b (d v_G/d qd_j) . (m a_G - m g) + (d omega/d qd_j) . (I_G alpha + omega x I_G omega),
 // I_G = R I R^T the inertia at the centre of mass in the ground frame.
 #include "roadvib/codegen/derive.hpp"

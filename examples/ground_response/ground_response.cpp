@@ -1,8 +1,8 @@
-// ground_response: the ground step of the paper's model (issue 5). The truck's tyre forces of the vehicle step
+// ground_response: the ground step of the paper's model. The truck's tyre forces of the vehicle step
 // (a contact_forces.csv of truck_over_bump) move as tyre pressures over a layered road on layered soil; the
 // free-field response is recorded every metre from the wheel path's centre line.
 //
-// Sample run (quick: 25 Hz resolution; the paper's 50 Hz is --fmax-hz 50):
+// Sample run (resolved to 25 Hz; without --fmax-hz the resolution is the paper's 50 Hz):
 //   ./build/default/examples/truck_over_bump --out results/vehicle
 //   ./build/default/examples/ground_response --forces results/vehicle/contact_forces.csv --fmax-hz 25 --out results/ground
 //
@@ -11,7 +11,7 @@
 // the road (x = 0 at the obstacle: box x = file x + --x-shift-m), y = 0 the truck's axis, receivers at
 // (--receiver-x-m, -d, surface). Soil, road, patch and track data default to the representative values of
 // shared/reference/validation-case.md (printed as such).
-// Writes DIR/receivers.csv (issue-4 layout, names d0m, d1m, ...; t_s in the force file's time),
+// Writes DIR/receivers.csv (receivers.csv layout, names d0m, d1m, ...; t_s in the force file's time),
 // DIR/surface.pvd + DIR/snapshots/*.vtu, DIR/resolution.txt, DIR/case.toml, DIR/run.json (figures).
 #include <CLI/CLI.hpp>
 #include <algorithm>

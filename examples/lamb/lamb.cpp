@@ -1,14 +1,14 @@
-// lamb: the ground step's point-load mode (issue 4, item 5), verified on Lamb's problem.
+// lamb: the ground step's point-load mode, verified on Lamb's problem.
 //
-// Sample run (the full-size benchmark case, about a minute on 2 cores):
+// Sample run (the full-size benchmark case):
 //   ./build/default/examples/lamb --out results/lamb
 // A homogeneous (--cs-m-s --cp-m-s --rho-kg-m3) or layered (--layers) half-space, a downward Ricker force
 // at the surface centre, receivers r4m, r8m, ... on the surface along +y. Two methods:
 //   --mesh box (default): spectral elements of order 4 on a box with absorbing faces, explicit leapfrog,
 //       one quarter modelled by symmetry (runtime/sem): the accurate, fast route;
 //   --mesh hemisphere: the mesher's hemisphere of tet10 (or tet4) with the absorbing ring, implicit Newmark
-//       (the paper's kind of model; runtime/ground).
-// Writes DIR/receivers.csv (issue-4 layout), DIR/case.toml (the resolved options), and for a homogeneous
+//       (the paper's kind of model; runtime/hemisphere).
+// Writes DIR/receivers.csv (receivers.csv layout), DIR/case.toml (the resolved options), and for a homogeneous
 // undamped run DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013).
 // Every option can come from a TOML case file (--case FILE): keys are the option names in snake_case.
 #include <CLI/CLI.hpp>

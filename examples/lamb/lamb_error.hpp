@@ -1,7 +1,7 @@
 // Error of a `lamb` run against the closed form of Lamb's problem (Kausel 2013, tests/reference): relative
-// L2 error of the surface vertical and radial velocity per receiver, over two windows: the issue's window
+// L2 error of the surface vertical and radial velocity per receiver, over two windows: the arrivals' window
 // (P arrival - 1.5 / f0 to Rayleigh arrival + 1.5 / f0) and the whole record from t = 0 (the window of the
-// SPECFEM3D figures quoted in issue 4).
+// SPECFEM3D figures that bench_lamb prints beside its own).
 #pragma once
 
 #include <functional>

@@ -2,8 +2,8 @@
 // circles (so no boundary triangle straddles a layer: the shell then stays inside one layer), the road
 // outline on z = 0, the receiver line cut at every receiver (each receiver a polyline end, hence a CGAL
 // corner and a mesh vertex), and isolated corners for the other requested points.
-// CGAL traps (methods.md section 7): a closed polyline repeats its first point exactly; polylines
-// may meet only at their end points.
+// CGAL Mesh_3 traps: a closed polyline repeats its first point exactly (a near-coincident end point
+// creates micro-tetrahedra); polylines may meet only at their end points.
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -76,7 +76,7 @@ InteriorResult run(const InteriorRequest& rq) {
 
   // Target edge h: cell_size bounds the circumradius (about 0.61 h: a regular tetrahedron's circumradius
   // is sqrt(3/8) h) and facet_size the surface Delaunay ball radius (about 0.58 h = h / sqrt(3), an
-  // equilateral triangle's circumradius) (methods.md section 7); edge_size is the feature edge length.
+  // equilateral triangle's circumradius); edge_size is the feature edge length.
   ScaledField<Index> edge{&rq.size_m, 1.0}, facet{&rq.size_m, rq.facet_size_factor},
       cell{&rq.size_m, rq.cell_size_factor};
   Criteria criteria(params::edge_size = edge, params::facet_angle = 25.0, params::facet_size = facet,

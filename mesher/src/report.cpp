@@ -1,4 +1,5 @@
-// mesh_report.json (issue 3, "Output") and the exact region volumes it is compared with.
+// mesh_report.json (the mesh's counts, volumes and quality figures) and the exact region volumes it is
+// compared with.
 #include <cmath>
 #include <fstream>
 #include <numbers>

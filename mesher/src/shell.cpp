@@ -1,5 +1,5 @@
 // The shell: prisms extruded outward from the interior's boundary triangles on the inner sphere
-// (radius R - t) to the outer sphere R, conforming with the interior by construction (methods.md s.7).
+// (radius R - t) to the outer sphere R, conforming with the interior by construction (no tie needed).
 // Vertices above the deepest layer interface move horizontally (z kept, (x, y) scaled until |P| = R), the
 // others radially, so every prism stays inside the soil layer of its triangle (whose edges never
 // straddle an interface: the interface circles are protected features). The outer faces are the

@@ -1,5 +1,5 @@
 // GroundMeshSpec: derived defaults (refined regions, receiver points) and validation of the inputs.
-// Every rejection is an InputError naming the offending item (issue 3, "Bad input").
+// Every rejection is an InputError naming the offending item.
 #include <cmath>
 #include <numeric>
 #include <set>

@@ -1,4 +1,4 @@
-// The whole-run case of validation and sensitivity (issue 6): one TOML file with sections [vehicle]
+// The whole-run case of validation and sensitivity: one TOML file with sections [vehicle]
 // (+ [vehicle.parameters]), [obstacle], [road] (+ [[road.layers]]), [soil] (+ [[soil.layers]]), [ground],
 // [receivers], [post], [output] and [sensitivity], every key with its SI unit in the name. It is translated
 // into the options of the three stage programs (truck_over_bump, ground_response, postprocess); the stage

@@ -1,8 +1,4 @@
 # Tests of the symbolic generator and of the generated vehicle models.
-if(NOT TARGET roadvib_codegen)
-  return()
-endif()
-
 # Generated equations against hand-derived ones (pendulum, quarter car), symbolic Jacobians against
 # finite differences (trucks), static balance of the truck defaults.
 roadvib_add_gtest(test_codegen_models

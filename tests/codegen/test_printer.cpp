@@ -1,4 +1,4 @@
-// The C++ printer (printer.hpp): the rules the issue sets (no bare Pi, sqrt not pow(x,0.5), integer
+// The C++ printer (printer.hpp): its rules (no bare Pi, sqrt not pow(x,0.5), integer
 // powers by multiplication, exact rationals, named parameters) and common-subexpression elimination
 // that is independent of GiNaC's memory-address term order.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The truck models: symbolic Jacobians and point derivatives against central finite differences of
 // the generated residual() and point(), and the static balance of the default suspension free lengths
-// (moment balance, validation-case.md: static axle loads about 46.6 kN and 72.1 kN).
+// (moment balance of the validation truck's representative data: static axle loads about 46.6 kN and 72.1 kN).
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -172,7 +172,7 @@ TEST(TruckStatics, Truck2dDefaultsBalance) {
   roadvib::models::truck_2d m;
   const auto loads = static_axle_loads(m);
   ASSERT_EQ(loads.size(), 2u);
-  // validation-case.md: "static axle loads about 46.6 kN (front) and 72.1 kN (rear)".
+  // The validation truck's static axle loads: about 46.6 kN (front) and 72.1 kN (rear).
   EXPECT_NEAR(loads[0], 46.6e3, 0.05e3);
   EXPECT_NEAR(loads[1], 72.1e3, 0.05e3);
   EXPECT_NEAR(loads[0] + loads[1], 12100 * 9.81, 1e-6);

@@ -1,8 +1,4 @@
 # Tests of the generated finite element kernels (elements/kernels.cpp -> roadvib_element_kernels).
-if(NOT TARGET roadvib_element_kernels)
-  return()
-endif()
-
 # Shape functions and quadrature; volume elements (stiffness, mass, volume, lumping, the hand-written
 # Eigen loop as cross-check); face elements (areas, tractions, dashpots).
 roadvib_add_gtest(test_element_kernels

@@ -2,7 +2,7 @@
 // tri3 t A/3 each; tri6 zero at the corners and t A/3 at mid-edges; quad4 t A/4; quad8 -t A/12 at the
 // corners and t A/3 at mid-sides on a parallelogram: the classical results, Zienkiewicz-Taylor-Zhu 2013
 // section 6.6), and the Lysmer-Kuhlemeyer dashpot: on a flat face with unit normal n the sum of all blocks
-// is A [rho Cp n n^T + rho Cs (I - n n^T)] (methods.md section 3); lumped blocks are the row sums.
+// is A [rho Cp n n^T + rho Cs (I - n n^T)] (Lysmer and Kuhlemeyer 1969); lumped blocks are the row sums.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

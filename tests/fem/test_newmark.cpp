@@ -58,7 +58,7 @@ TEST(Newmark, DampedOscillatorStepResponseConvergesAtSecondOrder) {
       err = std::max(err, std::abs(nm.u()[0] - exact(s * dt)));
     }
     std::printf("dt %.0e: max error %.3e of the static deflection %.3e\n", dt, err, F / k);
-    // Bound from the period elongation (omega dt)^2 / 12 accumulated over the 2 s (methods.md s.4).
+    // Bound from the period elongation (omega dt)^2 / 12 accumulated over the 2 s.
     EXPECT_LT(err, std::pow(w * dt, 2) / 12 * w * 2.0 * F / k);
     if (prev > 0) {
       EXPECT_NEAR(prev / err, 4.0, 0.4) << "second order";

@@ -1,6 +1,6 @@
-# Ground-step tests (issue 4): assembly (patch test, mass, dashpots), receivers, closed-domain energy, absorbing
+# Ground-step tests: assembly (patch test, mass, dashpots), receivers, closed-domain energy, absorbing
 # ring against a fixed border, explicit point-load path, layered = homogeneous, a scaled-down Lamb problem
-# (about a minute on 2 cores; its label ground_lamb also matches `ctest -L hemisphere`, skip it with -LE ground_lamb).
+# (the slowest; its label ground_lamb also matches `ctest -L hemisphere`, skip it with -LE ground_lamb).
 if(TARGET roadvib_mesher)
   roadvib_add_gtest(test_ground_assembly SOURCES test_assembly.cpp LIBS roadvib_hemisphere LABELS hemisphere)
   roadvib_add_gtest(test_ground_receivers SOURCES test_receivers.cpp LIBS roadvib_hemisphere LABELS hemisphere)
@@ -11,7 +11,7 @@ if(TARGET roadvib_mesher)
   roadvib_add_gtest(test_ground_lamb SOURCES test_lamb_scaled.cpp LIBS roadvib_hemisphere roadvib_lamb_reference
                     LABELS ground_lamb)
 endif()
-# Assembly timing (issue 4 speed item; prints, not a test): ground_assembly_timing [radius_m] [size_m] [order].
+# Assembly timing (prints, not a test): ground_assembly_timing [radius_m] [size_m] [order].
 if(TARGET roadvib_hemisphere)
   add_executable(ground_assembly_timing assembly_timing.cpp)
   target_link_libraries(ground_assembly_timing PRIVATE roadvib_hemisphere fmt::fmt)

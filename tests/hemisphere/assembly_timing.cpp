@@ -1,4 +1,4 @@
-// Timing of the ground-system assembly (issue 4, speed; not run by CTest): meshes the point-load model
+// Timing of the ground-system assembly (not run by CTest): meshes the point-load model
 // (homogeneous half-space "halfspace", no road, as `lamb` does) at a given radius, size and order, then
 // assembles K, M, C (ring dashpots on) and prints the unknowns, nonzeros and seconds (wall and process CPU:
 // the build machine is shared, so the CPU time is the figure that compares).

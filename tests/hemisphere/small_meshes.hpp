@@ -1,4 +1,4 @@
-// Small ground meshes for the ground-step tests (R = 8 m, coarse: they mesh in about a second), as in
+// Small ground meshes for the ground-step tests (R = 8 m, coarse), as in
 // tests/mesher: the mixed model (tetrahedra, prism shell, road hexahedra tied on top) of order 1 or 2.
 #pragma once
 

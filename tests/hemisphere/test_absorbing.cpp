@@ -1,4 +1,4 @@
-// Absorbing ring (issue 4 checks): energy reflected back into the domain by the Lysmer-Kuhlemeyer dashpots
+// Absorbing ring: energy reflected back into the domain by the Lysmer-Kuhlemeyer dashpots
 // against what a fixed border reflects. A small hemisphere (point-load mesh, tet4), a Ricker point force at the
 // surface centre, implicit Newmark, undamped soil; the same mesh run twice: with the ring dashpots, and
 // with every node of the ring's outer faces fixed (no dashpots). E = 1/2 v'Mv + 1/2 u'Ku over the domain.
@@ -8,7 +8,7 @@
 // (c_R > 0.87 Cs for every Poisson ratio, Viktorov's c_R / Cs = (0.87 + 1.12 nu) / (1 + nu)), has crossed the
 // outer radius R by t_after = t_end + R / (0.87 Cs). What is inside from then on is reflected (or trapped)
 // energy; its largest value over [t_after, t_after + R / Cs] is compared. With the fixed border all of it
-// stays; with the dashpots it must be below 5 % of that (issue 4).
+// stays; with the dashpots it must be below 5 % of that.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,9 +1,9 @@
-// Undamped closed domain (issue 4 checks): the small mixed-free hemisphere (no road) with its outer border
+// Undamped closed domain: the small mixed-free hemisphere (no road) with its outer border
 // left free (no ring dashpots, no damping), loaded at the surface centre by a force pulse that is exactly
 // zero after T. Independent references: the discrete energy identities of the two schemes.
 //   Newmark average acceleration: E_{n+1} - E_n = 1/2 (f_n + f_{n+1}) . (u_{n+1} - u_n) with
 //     E = 1/2 v'Mv + 1/2 u'Ku (the trapezoidal rule conserves quadratic invariants; Hughes, The FEM, 9.3.2),
-//     so E after T is constant and equals the work done, to round-off (asserted 1e-6 relative, the issue's figure).
+//     so E after T is constant and equals the work done, to round-off (asserted 1e-6 relative).
 //   Central difference (leapfrog): H_{n+1} - H_n = 1/2 f_n . (u_{n+1} - u_{n-1}) with the modified energy
 //     H_n = 1/2 v_{n-1/2}' M v_{n-1/2} + 1/2 u_n' K u_{n-1} (Belytschko, Liu & Moran, section 6.2.4), exactly
 //     conserved after T; the plain energy of the full-step state oscillates about it by O((omega dt)^2),

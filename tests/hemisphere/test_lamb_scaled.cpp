@@ -1,4 +1,4 @@
-// Lamb's problem, scaled down for CI (issue 4 checks): the response depends only on distance over
+// Lamb's problem, scaled down for CI: the response depends only on distance over
 // wavelength, so a higher Ricker frequency on a small hemisphere (R = 10 m, tet10) stands for the
 // full-size case (Cs = 150 m/s, f0 = 15 Hz, 8-24 m, run by `lamb` and the benchmark). The surface vertical
 // and radial velocities at the receivers are compared with the closed form (Kausel 2013, convolved with
@@ -41,13 +41,13 @@ Errors lamb_errors(const PointLoadResult& res, std::size_t r, double d) {
 
 // Scaled case: Cs = 150 m/s, Cp = 300 m/s (nu = 1/3), f0 = 30 Hz (lambda_S = 5 m at f0), receivers at
 // 3 and 6 m (0.6 and 1.2 lambda_S), R = 10 m, tet10 of 1 m (5 elements, 10 nodes per lambda_S at f0,
-// 4 at f_max = 2.5 f0). About 140 k unknowns, 60 s on the 2-core build machine.
+// 4 at f_max = 2.5 f0). About 140 k unknowns.
 //
-// The issue's 5 % is NOT reached at this size. Measured (lamb --ricker-f0-hz 30 --radius-m 10 --size-m X
-// --receivers-m 3,6): size 1.5 m: vz 69 % / 70 %, vr 24 % / 59 % (3 m / 6 m); size 1.0 m: vz 27.6 % / 38.4 %,
-// vr 13.1 % / 20.5 %. The bounds below are those measured values plus a margin of about 20 % of them, so
-// the test guards against regressions (and checks that the error is far below the 1.5 m level), not the
-// issue's criterion.
+// The 5 % of the full-size case (test_lamb_box) is NOT reached at this size. Measured (lamb
+// --ricker-f0-hz 30 --radius-m 10 --size-m X --receivers-m 3,6): size 1.5 m: vz 69 % / 70 %, vr 24 % / 59 %
+// (3 m / 6 m); size 1.0 m: vz 27.6 % / 38.4 %, vr 13.1 % / 20.5 %. The bounds below are those measured
+// values plus a margin of about 20 % of them, so the test guards against regressions (and checks that the
+// error is far below the 1.5 m level), not the 5 % criterion.
 TEST(GroundLamb, ScaledHomogeneousHalfSpaceAgainstTheClosedForm) {
   PointLoadCase c;
   c.layers = {{0, fem::Material::from_speeds("halfspace", 150, 300, 1900, 0, "halfspace")}};

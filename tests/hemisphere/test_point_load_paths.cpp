@@ -1,4 +1,4 @@
-// The point-load mode's other paths (issue 4): the explicit scheme (central difference, diagonal mass, step
+// The point-load mode's other paths: the explicit scheme (central difference, diagonal mass, step
 // from the mesh) and a layered input whose layers all have the same properties. Small tet4 hemisphere
 // (R = 8 m, 0.7 m), Ricker f0 = 12 Hz, receivers at 2.5 and 5 m; each run is compared with the closed form
 // (Kausel 2013 through tests/reference, independent of the FEM) over the P-to-Rayleigh window.

@@ -1,6 +1,6 @@
 // Receivers: a linear field interpolated at arbitrary points (tetrahedra, curved shell prisms, road
 // hexahedra behind the ties; order 1 and 2) is exact, unlike a nearest-node value; a point outside the
-// model is rejected naming the receiver; receivers.csv has the header of issue 4.
+// model is rejected naming the receiver; receivers.csv has the header t_s, NAME_ux_m, ..., NAME_az_m_s2.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,7 +85,7 @@ TEST_P(GroundReceivers, PointOutsideTheModelIsRejected) {
   EXPECT_THROW(locate_receivers(m, dofs, {{"a,b", {0, -1, -1}}}), InputError);
 }
 
-TEST(GroundReceiversCsv, HeaderOfTheIssue) {
+TEST(GroundReceiversCsv, HeaderNamesEveryComponentInSiUnits) {
   const auto& m = mesh_of(1);
   const DofMap dofs(m.nodes.size(), m.ties);
   ReceiverRecorder rec(locate_receivers(m, dofs, {{"r8m", {0, -1, 0}}, {"deep", {1, -1, -2}}}));

@@ -1,8 +1,8 @@
 // The `lamb` executable: bad input (a non-positive layer thickness, speeds giving a Poisson ratio outside
 // [0, 0.5), a receiver outside the model, an explicit step above the stable limit, a bad order or mesh, a
 // misspelt case-file key) exits non-zero naming the item and leaves no output directory; small valid runs on
-// the spectral-element box (with snapshots) and on the hemisphere write receivers.csv with the issue's
-// header, the resolved case and the closed-form check.
+// the spectral-element box (with snapshots) and on the hemisphere write receivers.csv with its
+// header (t_s, then NAME_ux_m ... NAME_az_m_s2), the resolved case and the closed-form check.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,4 +1,4 @@
-# Tests of the ground mesher (issue 3 checks) on small models (R = 8 m) that mesh in about a second.
+# Tests of the ground mesher on small models (R = 8 m).
 if(TARGET roadvib_mesher)
   roadvib_add_gtest(test_mesher_elements SOURCES test_elements.cpp LIBS roadvib_mesher LABELS mesher)
   roadvib_add_gtest(test_mesher_spec SOURCES test_spec.cpp LIBS roadvib_mesher LABELS mesher)

@@ -1,4 +1,5 @@
-// Independent checks of a GroundMesh used by the mesher tests (issue 3, "Checks").
+// Independent checks of a GroundMesh used by the mesher tests: face topology and
+// geometry, the ring's solid angle, layer membership, edge sizes in refined regions, conformity.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The issue-3 checks on a small model (R = 8 m, coarse sizes; the full model is the benchmark):
+// The mesher's checks on a small model (R = 8 m, coarse sizes; the full model is the benchmark):
 // volumes against the closed-form spherical segments, free-surface area, positive volumes, face sharing,
 // boundary classification, ring coverage, one layer per element, refined-region sizes, the linear patch
 // test across the shell interface and the road tie, requested nodes, reproducibility, order 2.

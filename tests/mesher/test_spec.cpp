@@ -1,4 +1,4 @@
-// Bad input (issue 3): a refined region or requested point outside the hemisphere, layer depths not
+// Bad input: a refined region or requested point outside the hemisphere, layer depths not
 // increasing, sizes <= 0, a road longer than the model -> InputError naming the item; the TOML reader
 // names file and line of an unknown key; mesh_ground exits non-zero and writes nothing.
 #include <gtest/gtest.h>

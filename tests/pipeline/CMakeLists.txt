@@ -1,4 +1,4 @@
-# End to end (issue 6): small validation and sensitivity runs through the three stage executables; each stage
+# End to end: small validation and sensitivity runs through the three stage executables; each stage
 # re-run alone from the previous stage's files, and a run from its resolved whole-run case, reproduce the
 # results exactly; case-file errors name file, line and item.
 if(TARGET validation AND TARGET sensitivity)

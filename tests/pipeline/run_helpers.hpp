@@ -44,7 +44,7 @@ inline fs::path write_file(const fs::path& p, const std::string& text) {
   return p;
 }
 
-/// Ground options of a very coarse, short ground run (seconds): 6 Hz, a small box, 0.3 s from when the
+/// Ground options of a very coarse, short ground run: 6 Hz, a small box, 0.3 s from when the
 /// front axle is 2 m before the obstacle, a short switch-on.
 inline const char* kTinyGround = R"(
 [ground]

@@ -1,4 +1,4 @@
-// The whole-run case file of validation (issue 6): an unknown key, a wrong type, a misspelt unit, a bad layer,
+// The whole-run case file of validation: an unknown key, a wrong type, a misspelt unit, a bad layer,
 // an unknown model parameter, a missing force file of a stage re-run and an unwritable output directory are
 // errors naming the file, line and item, with a non-zero exit and nothing written; the command line overrides
 // the case; the shipped cases parse.

@@ -1,4 +1,4 @@
-// The whole-run case end to end on a tiny ground (issue 6): validation writes resolved_case.toml (every
+// The whole-run case end to end on a tiny ground: validation writes resolved_case.toml (every
 // default filled in, with the program version) and --case on it reproduces the run byte for byte; the
 // shipped validation.toml is the default run; a re-run from the vehicle stage's contact_forces.csv gives the
 // same results; summary.json holds the DIN 4150-3 guideline values beside the free-field PPV.

@@ -1,4 +1,4 @@
-// End to end on a tiny model (issue 6 check): validation writes every stage's files and summary.json with the
+// End to end on a tiny model: validation writes every stage's files and summary.json with the
 // contract keys; re-running ground_response from its resolved case.toml and postprocess from the ground's
 // receivers.csv reproduces the pipeline's files byte for byte; a bad option of a stage fails the pipeline
 // naming the stage, and nothing is left in the output directory.

@@ -1,4 +1,4 @@
-// sensitivity on a very coarse ground (issue 6): two scenarios and a one-speed sweep, each into its own
+// sensitivity on a very coarse ground: two scenarios and a one-speed sweep, each into its own
 // folder; ppv_vs_distance.csv has the documented header and finite, positive values; summary.json has the
 // scenarios, the PPV(60)/PPV(30) ratio and the half-sine against trapezoid comparison.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# Post-processing tests (issue 6, item 3): signals with known answers for the filters, PPV and dominant
+# Post-processing tests: signals with known answers for the filters, PPV and dominant
 # frequency, spectra, third-octave levels, DIN 4150 values, the receiver-table driver and the CLI.
 roadvib_add_gtest(test_post_filter SOURCES test_filter.cpp LIBS roadvib_post LABELS post)
 roadvib_add_gtest(test_post_peak SOURCES test_peak.cpp LIBS roadvib_post LABELS post)

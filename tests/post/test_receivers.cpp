@@ -1,4 +1,4 @@
-// The receiver-table driver: on a table in the issue-4 layout whose velocities are a Hann burst plus a
+// The receiver-table driver: on a table in the receivers.csv layout whose velocities are a Hann burst plus a
 // constant offset (the drift the paper's high-pass removes), the high-passed PPV is the burst's
 // amplitude, the dominant frequency the burst's, the distance comes from the name, and KB_Fmax is that
 // of the burst alone; without the high-pass the offset is in the PPV. Missing columns and a non-uniform

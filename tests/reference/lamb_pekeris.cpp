@@ -1,5 +1,6 @@
 // Pekeris (1955), "The seismic surface pulse", Proc. Natl. Acad. Sci. 41, 469-480: vertical surface
-// displacement for a step point load, nu = 1/4 (formulas as quoted in shared/reference/methods.md s. 6).
+// displacement for a step point load, nu = 1/4 (closed form piecewise in tau = t Cs / r: zero before the P
+// arrival, then one expression each between P and S, S and Rayleigh, and after the Rayleigh arrival).
 // Downward load with w positive down is the same number as upward load with u_z positive up.
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-// Ricker-source responses of Lamb's problem by convolution with the step response (methods.md s. 6):
+// Ricker-source responses of Lamb's problem by convolution with the step response:
 //   u(t) = -integral_{tP}^{inf} G(s) F'(t - s) ds,   v(t) = -integral G(s) F''(t - s) ds
 // (minus: the source points down, G is for an upward step). G is singular like |s - tR|^{-1/2} at the
 // Rayleigh arrival (vertical from the left, radial from the right) and has kinks at tP and tS, so the

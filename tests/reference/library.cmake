@@ -1,4 +1,4 @@
-# Independent closed-form references for the ground step checks (issue 4): Lamb's problem, surface point
+# Independent closed-form references for the ground step checks: Lamb's problem, surface point
 # load on a homogeneous half-space (Kausel 2013 closed forms, Pekeris 1955, a numerical Cagniard-de Hoop
 # evaluation), convolved with the Ricker source of the `lamb` executable. Used by the FEM tests, by `lamb`
 # (to print its error) and by the benchmark, so it is built whether or not the tests are.

@@ -1,5 +1,5 @@
 // Step responses of Lamb's problem (surface point load, surface receiver): Kausel (2013) closed forms
-// against the published nu = 1/4 values (methods.md s. 6), Pekeris (1955), the Boussinesq static limits
+// against the published nu = 1/4 values (Kausel 2013, fig. 2), Pekeris (1955), the Boussinesq static limits
 // and an independent numerical Cagniard-de Hoop evaluation for other Poisson ratios.
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ constexpr double kPi = std::numbers::pi;
 double tau_p(double nu) { return std::sqrt((1.0 - 2.0 * nu) / (2.0 - 2.0 * nu)); }
 double tau_r(double nu) { return 1.0 / rayleigh_speed_ratio(nu); }
 
-// Published values, nu = 1/4, upward load, units P/(mu r) (methods.md s. 6, from Kausel 2013 fig. 2).
+// Published values, nu = 1/4, upward load, units P/(mu r) (Kausel 2013, fig. 2).
 TEST(LambStepKausel, PublishedValuesQuarter) {
   struct Row {
     double tau, uz, ur;
@@ -91,7 +91,7 @@ TEST(LambStepKausel, RayleighSingularityMatchesPekeris) {
 
 // Independent check for nu != 1/4 (and nu = 1/4): numerical Cagniard-de Hoop integral against the
 // closed forms over the whole record, except within 0.005 of tau_R where the Cagniard integrand is
-// nearly singular. Includes nu = 1/3 (cs = 150, cp = 300 m/s, the case: complex root pair),
+// nearly singular. Includes nu = 1/3 (cs = 150, cp = 300 m/s, the Lamb benchmark's soil: complex root pair),
 // the limits nu = 0 (root x2 = a2) and nu = 0.49, and the double root at nu = 0.2630820649.
 TEST(LambStepKausel, MatchesCagniardDeHoop) {
   for (double nu : {0.0, 0.25, 0.2630820649, 1.0 / 3.0, 0.45, 0.49}) {

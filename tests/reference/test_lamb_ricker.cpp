@@ -14,7 +14,7 @@ namespace {
 
 using namespace roadvib::reference;
 constexpr double kPi = std::numbers::pi;
-const HalfSpace kSoil{150.0, 300.0, 1900.0};  // issue 4: nu = 1/3
+const HalfSpace kSoil{150.0, 300.0, 1900.0};  // the Lamb benchmark's soil: nu = 1/3
 constexpr double kF0 = 15.0, kT0 = 0.1, kForce = 1e3;
 
 std::vector<double> times(double t_end, int n) {

@@ -1,5 +1,5 @@
 // Relative L2 error of a sampled trace against a reference sampled at the same times, over a window:
-// the error figure of the issue-4 Lamb checks (sqrt(sum (num - ref)^2) / sqrt(sum ref^2)).
+// the error figure of the Lamb checks (sqrt(sum (num - ref)^2) / sqrt(sum ref^2)).
 #include <cmath>
 #include <string>
 

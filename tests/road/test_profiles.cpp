@@ -42,7 +42,7 @@ TEST(Profiles, TrapezoidValidationCaseClosedForm) {
   EXPECT_NEAR(p->height_m(1.45), 0.027, 1e-15);
   EXPECT_NEAR(p->height_m(1.7), 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(p->height_m(3.0), 0.0);
-  EXPECT_NEAR(p->slope(0.1), 0.108, 1e-14);   // 54 mm over 0.5 m: 10.8 % (validation-case.md)
+  EXPECT_NEAR(p->slope(0.1), 0.108, 1e-14);   // 54 mm over 0.5 m: 10.8 % (validation-case plateau)
   EXPECT_NEAR(p->slope(1.0), 0.0, 1e-14);
   EXPECT_NEAR(p->slope(1.6), -0.108, 1e-14);
   // right-sided at the kinks

@@ -1,4 +1,4 @@
-# Spectral-element ground solver (issue 4): GLL tables, the brick operator (patch test, mass, rigid modes),
+# Spectral-element ground solver: GLL tables, the brick operator (patch test, mass, rigid modes),
 # explicit stepping (energy, absorbing faces against a fixed border, plane-wave damping), Lamb's problem.
 roadvib_add_gtest(test_sem_gll SOURCES test_gll.cpp LIBS roadvib_sem LABELS sem)
 roadvib_add_gtest(test_sem_operator SOURCES test_operator.cpp LIBS roadvib_sem LABELS sem)

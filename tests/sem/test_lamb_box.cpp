@@ -1,4 +1,4 @@
-// Lamb's problem on the spectral-element box at full size (issue 4's case: Cs = 150 m/s, Cp = 300 m/s,
+// Lamb's problem on the spectral-element box at full size (the benchmark case: Cs = 150 m/s, Cp = 300 m/s,
 // rho = 1900 kg/m^3, Ricker f0 = 15 Hz, receivers at 8, 16 and 24 m): relative L2 error of vz and vr
 // against the closed form (Kausel 2013, tests/reference, independent of the solver) below 5 % at the
 // default resolution, and decreasing under refinement (observed rate printed). Then: a layered run whose

@@ -2,7 +2,7 @@
 // bottom, uniform traction pulse on top): (1) undamped, the wave keeps its amplitude and travels at Cp;
 // (2) with C = beta K the spectral amplitude ratio between two depths d apart matches the closed form of a
 // Kelvin-Voigt medium, |U2 / U1| = exp(-Im(k) d), k = omega sqrt(rho / (M (1 + i omega beta))), M = rho Cp^2,
-// i.e. a loss factor eta(f) = 2 pi f beta (paper eqs. 1-3; issue 4's damping check); (3) with the
+// i.e. a loss factor eta(f) = 2 pi f beta (paper eqs. 1-3); (3) with the
 // band-limited damping (cut-off f_c) the ratio matches the closed form of its complex modulus
 // M (1 + i omega beta / (1 + i omega tau)), tau = 1 / (2 pi f_c), is Kelvin-Voigt well inside the band,
 // and runs on a stable step several times the Kelvin-Voigt one.

@@ -1,7 +1,7 @@
 // Explicit leapfrog on the spectral-element box: (1) a closed, undamped box (all faces fixed) keeps its
 // energy after the load has ended (bounded: the leapfrog conserves a modified energy, the plain one
 // oscillates by O((omega dt)^2)); (2) the absorbing faces: energy left inside after the direct waves have
-// left is below 5 % of what stays inside a fixed border (issue 4); (3) a step above the stable limit is an
+// left is below 5 % of what stays inside a fixed border; (3) a step above the stable limit is an
 // InputError naming --dt-s, and the power-iteration estimate of omega_max is below the Gershgorin bound
 // and close to it from below.
 #include <algorithm>

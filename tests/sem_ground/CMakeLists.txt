@@ -1,4 +1,4 @@
-# Ground step of the paper's model on the spectral-element box (issue 5): superposition of the moving load,
+# Ground step of the paper's model on the spectral-element box: superposition of the moving load,
 # no drift under a standing load, patch test across the road-soil interface, no-road model = lamb's layered run,
 # ground_response bad input.
 roadvib_add_gtest(test_sem_ground_model SOURCES test_ground_model.cpp LIBS roadvib_sem LABELS sem)

@@ -1,4 +1,4 @@
-// The ground model of issue 5 on the spectral-element box:
+// The paper's ground model (layered road on layered soil, moving tyre loads) on the spectral-element box:
 // - superposition: the displacement under a patch load moving at constant speed equals, within 2 %, the sum
 //   of the responses to standing patch loads at sampled positions along its path (every 0.1 m), each weighted
 //   by the hat function of the moving position (the system is linear; the standing responses come from the

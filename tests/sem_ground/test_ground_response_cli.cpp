@@ -1,7 +1,8 @@
 // The `ground_response` executable: bad input (a force file that does not cover the run, a force file with a
 // missing column, a contact patch larger than the road, a missing force file, an unknown load part) exits
 // non-zero naming the item and leaves no output directory; a short run on the truck's forces writes
-// receivers.csv with the issue-4 layout (names d0m, d8m), the resolution report, snapshots and run.json.
+// receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2; names d0m, d8m), the resolution report, snapshots
+// and run.json.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

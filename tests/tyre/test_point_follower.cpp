@@ -10,7 +10,7 @@ using namespace roadvib;
 TEST(PointFollower, StaticDeflection) {
   const auto p = tyretest::front_tyre();
   auto t = tyre::make_tyre("point", p, road::make_flat(), -10, 10);
-  const double W = 46.6e3;  // front axle static load (validation-case.md)
+  const double W = 46.6e3;  // front axle static load of the validation truck
   const auto f = t->evaluate(3.0, p.R0_m - W / p.k_N_m, 8.33, 0.0);
   EXPECT_TRUE(f.in_contact);
   EXPECT_NEAR(f.Fz_N, W, 1e-9 * W);

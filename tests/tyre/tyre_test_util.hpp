@@ -10,7 +10,8 @@
 
 namespace tyretest {
 
-// Front tyre of the reference truck, per axle (validation-case.md): 2000 kN/m, 2 kN s/m, R0 0.5 m.
+// Front tyre of the reference truck, per axle (the validation case's representative data): 2000 kN/m,
+// 2 kN s/m, R0 0.5 m.
 inline roadvib::tyre::TyreParams front_tyre() {
   roadvib::tyre::TyreParams p;
   p.k_N_m = 2.0e6;

@@ -1,5 +1,5 @@
 // Flat road: the contact forces equal the static axle loads from t = 0 and over the whole run
-// (independent check: moment balance of the truck, 46.6 kN and 72.1 kN; validation-case.md).
+// (independent check: moment balance of the truck, 46.6 kN and 72.1 kN).
 #include <gtest/gtest.h>
 
 #include "roadvib/common/error.hpp"

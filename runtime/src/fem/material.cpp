@@ -1,4 +1,5 @@
-// Material: conversions between (Cs, Cp, rho) and (E, nu, rho), with the validity checks of issue 4.
+// Material: conversions between (Cs, Cp, rho) and (E, nu, rho), with the validity checks (E, rho and the
+// speeds positive, nu in [0, 0.5), beta >= 0).
 #include "roadvib/fem/material.hpp"
 
 #include <cmath>

@@ -1,8 +1,8 @@
-// Internal to the ground layer: the sparsity of the assembled matrices, computed once from the element
+// Internal to roadvib_hemisphere: the sparsity of the assembled matrices, computed once from the element
 // connectivity (3 x 3 blocks between reduced nodes that share an element or face, ties expanded), then
-// values summed in place. This replaces the triplet path (sort and merge of every element entry, ~41 s at
-// 350 k unknowns) by one symbolic pass and direct additions (the classical FE assembly with a precomputed
-// compressed pattern, e.g. Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., section 2.3).
+// values summed in place: one symbolic pass and direct additions instead of a sort and merge of every
+// element entry (the classical FE assembly with a precomputed compressed pattern, e.g. Saad, Iterative
+// Methods for Sparse Linear Systems, 2nd ed., section 2.3).
 //
 // Layout (Eigen column-major, int indices): block column c (reduced node c) has the sorted neighbour nodes
 // nbr[start[c] .. start[c+1]), deg_c of them; in the full matrix scalar column 3c + j starts at

@@ -44,13 +44,4 @@ Eigen::VectorXd DofMap::expand(const Eigen::VectorXd& ur) const {
   return u;
 }
 
-Eigen::VectorXd DofMap::restrict_force(const Eigen::VectorXd& f) const {
-  Eigen::VectorXd fr = Eigen::VectorXd::Zero(n_dofs());
-  for (std::size_t i = 0; i < n_nodes(); ++i)
-    for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k)
-      for (int d = 0; d < 3; ++d)
-        fr[static_cast<long>(3 * master_[k]) + d] += weight_[k] * f[static_cast<long>(3 * i) + d];
-  return fr;
-}
-
 }  // namespace roadvib::hemisphere

@@ -1,4 +1,4 @@
-// Internal helpers of the ground layer: the generated kernel of a mesh element or face, the element's nodes
+// Internal helpers of roadvib_hemisphere: the generated kernel of a mesh element or face, the element's nodes
 // in the kernel's order, and the gathering of its nodal coordinates into the kernels' layout X[3a + i].
 #pragma once
 

@@ -1,5 +1,5 @@
 // Receivers: locating them (PointLocator), their interpolation weights through the element shape functions
-// and the tie transformation, and the recorder behind receivers.csv (issue 4, item 4).
+// and the tie transformation, and the recorder behind receivers.csv.
 #include "roadvib/hemisphere/receivers.hpp"
 
 #include <fmt/format.h>

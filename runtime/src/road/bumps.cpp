@@ -1,5 +1,5 @@
 // Smooth single obstacles: half-sine bump h = H sin(pi s/L) and one-minus-cosine hump
-// h = H/2 (1 - cos(2 pi s/L)), s = x - x_start (issue 2, deliverable 3).
+// h = H/2 (1 - cos(2 pi s/L)), s = x - x_start.
 #include <cmath>
 #include <numbers>
 

@@ -1,4 +1,5 @@
-// Flat road and the trapezoidal plateau (validation case: 54 mm, 0.5 / 0.7 / 0.5 m; validation-case.md).
+// Flat road and the trapezoidal plateau (validation case of Ducarne, Ainalis and Kouroussis: 54 mm high;
+// representative ramps 0.5 / 0.7 / 0.5 m).
 #include <fmt/format.h>
 
 #include "checks.hpp"

@@ -10,7 +10,7 @@
 namespace roadvib::road {
 
 namespace {
-// Validation-case plateau proportions (validation-case.md): 0.5 up, 0.7 flat, 0.5 down of 1.7 m.
+// Validation-case plateau proportions (representative): 0.5 up, 0.7 flat, 0.5 down of 1.7 m.
 constexpr double kValHeight = 0.054, kValLength = 1.7, kValRamp = 0.5, kValFlat = 0.7;
 
 ProfilePtr make_trapezoid_from(const ProfileSpec& s) {

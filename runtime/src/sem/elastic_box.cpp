@@ -164,8 +164,9 @@ ElasticBox::ElasticBox(BoxGrid grid, std::vector<fem::Material> regions, std::ve
           for (int b = 0; b <= n; ++b)
             for (int a = 0; a <= n; ++a) mass_[nodes(a, b, c)] += m.rho_kg_m3 * w[a] * w[b] * w[c] * hx * hy * hz / 8;
         }
-        // Dashpots on absorbing faces: traction -rho Cp v_n normal, -rho Cs v_t tangential (methods.md s.3),
-        // integrated with the face's GLL weights (diagonal), with the material of each node's GLL level.
+        // Dashpots on absorbing faces: traction -rho Cp v_n normal, -rho Cs v_t tangential (Lysmer and
+        // Kuhlemeyer 1969), integrated with the face's GLL weights (diagonal), with the material of each
+        // node's GLL level.
         auto face = [&](int axis, bool low_side, double h1, double h2) {
           for (int q = 0; q <= n; ++q)
             for (int p = 0; p <= n; ++p) {

@@ -1,5 +1,5 @@
 // Envelope of a road profile under a rigid superellipse cam, exact search and adaptive Hermite table
-// (formulas in envelope.hpp; Schmeitz 2004 ch. 4, Pacejka 3rd ed. 10.1.3, methods.md section 2).
+// (formulas in envelope.hpp; Schmeitz 2004 ch. 4, Pacejka 3rd ed. 10.1.3).
 #include "roadvib/tyre/envelope.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Point follower (Lombaert's lumped tyre): spring-damper to the road height under the wheel centre,
-// rho = h(x_w) - (z_w - R0), F = K rho + C rho', rho' = h'(x_w) vx - vz (methods.md section 2).
+// rho = h(x_w) - (z_w - R0), F = K rho + C rho', rho' = h'(x_w) vx - vz, clamped so that F >= 0.
 #include <fmt/format.h>
 
 #include "contact_force.hpp"

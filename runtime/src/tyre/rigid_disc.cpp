@@ -1,7 +1,8 @@
 // Rolling rigid disc: z_c(x_w) = max over |xi| <= R0 of [h(x_w + xi) + sqrt(R0^2 - xi^2)] - R0,
 // rho = z_c + R0 - z_w, force along the radius to the contact point, n = (-xi*, sqrt(R0^2 - xi*^2))/R0
-// (methods.md section 2). Since the envelope slope is z_c' = xi*/sqrt(R0^2 - xi*^2) (envelope.hpp),
-// n is the normal of the envelope: Fx = -F z_c'/sqrt(1 + z_c'^2) = -F xi*/R0.
+// (the envelope of the wheel circle over the road). Since the envelope slope is
+// z_c' = xi*/sqrt(R0^2 - xi*^2) (envelope.hpp), n is the normal of the envelope:
+// Fx = -F z_c'/sqrt(1 + z_c'^2) = -F xi*/R0.
 #include <cmath>
 
 #include <fmt/format.h>

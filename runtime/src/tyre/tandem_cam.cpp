@@ -1,5 +1,5 @@
 // Enveloping tandem elliptical cams (Schmeitz, PhD thesis TU Delft 2004; Pacejka, Tire and Vehicle
-// Dynamics 3rd ed., 10.1.2-10.1.5; methods.md section 2). One cam's effective height w_c(x_c) is the
+// Dynamics 3rd ed., 10.1.2-10.1.5). One cam's effective height w_c(x_c) is the
 // superellipse envelope (envelope.hpp); cams at x_w +- l_s/2 give
 //   w = (w_c(x_f) + w_c(x_r))/2,  tan(beta) = (w_c(x_f) - w_c(x_r))/l_s,
 // rho = w - (z_w - R0), F_n = K rho + C rho' along the effective-plane normal:
@@ -16,7 +16,7 @@
 namespace roadvib::tyre::detail {
 
 namespace {
-constexpr double kValidatedStep_m = 0.025;  // Schmeitz's validated obstacle height (methods.md)
+constexpr double kValidatedStep_m = 0.025;  // obstacle steps validated up to about 25 mm (Schmeitz 2004)
 
 // Largest height change of the road within any window of length L (sampled every 1 mm).
 double largest_step_m(const road::Profile& p, double x0, double x1, double L) {

@@ -1,6 +1,6 @@
 // TyreElement: the planar contact force (Fx, Fz) of the road on the wheel, applied at the wheel centre
 // (the disc and cam models give a force through the centre: along the radius, resp. the effective
-// plane normal; methods.md section 2), with its position and velocity derivatives mapped to 3D (x, z).
+// plane normal), with its position and velocity derivatives mapped to 3D (x, z).
 #include "roadvib/vehicle/tyre_element.hpp"
 
 namespace roadvib::vehicle {

@@ -1,5 +1,5 @@
 // Output files of the vehicle step. Column names carry SI units; the JSON summary repeats the key
-// figures with the data status (representative defaults flagged, validation-case.md).
+// figures with the data status (the validation case's representative defaults flagged as such).
 #include "roadvib/vehicle/vehicle_outputs.hpp"
 
 #include <fmt/format.h>

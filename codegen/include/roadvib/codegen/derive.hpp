@@ -1,4 +1,4 @@
-// Symbolic derivation of a model (methods.md section 1; EasyDyn's virtual power principle):
+// Symbolic derivation of a model (EasyDyn's virtual power principle; Verlinden, Ben Fekih and Kouroussis 2013):
 // body kinematics along the chain of transformations, the residual r = M q'' + h (gravity in h) for
 // every coordinate, its Jacobians for the free rows, point kinematics, and the imposed schedule.
 // Every coordinate (free and imposed) is a symbol q_j with velocity qd_j and acceleration qdd_j.

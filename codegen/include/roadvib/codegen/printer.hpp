@@ -1,6 +1,6 @@
 // A canonical C++ printer for GiNaC expressions with common-subexpression elimination.
 //
-// GiNaC's operand order follows memory addresses and it has no CSE (methods.md section 1), so:
+// GiNaC's operand order follows memory addresses and it has no CSE (GiNaC 1.8), so:
 // every subtree gets a canonical key (its structure printed with the operands of + and * sorted by
 // their own keys); subtrees used more than once in the DAG of all outputs of one function are hoisted
 // into `const double tN = ...;` temporaries, numbered in canonical traversal order. The result is

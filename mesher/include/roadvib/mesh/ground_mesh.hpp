@@ -30,7 +30,8 @@ struct RequestedPoint {
   Vec3 position_m{};
 };
 
-/// Inputs of the mesher. Defaults: the paper's model (validation-case.md, issue 3).
+/// Inputs of the mesher. Defaults: the paper's model with the representative data of the validation case
+/// (Ducarne, Ainalis and Kouroussis, section 3).
 struct GroundMeshSpec {
   double radius_m = 30.0;                          ///< hemisphere radius, shell included [m]
   std::vector<double> layer_depths_m{1.5, 4.0};    ///< depths of the soil layer interfaces [m], increasing
@@ -44,8 +45,8 @@ struct GroundMeshSpec {
   double shell_thickness_m = 0.8;                  ///< radial thickness of the prism shell [m]
   int shell_layers = 1;                            ///< prisms through the shell thickness
   double facet_distance_m = 0.03;                  ///< CGAL facet_distance: chord error on the sphere [m]
-  double cell_size_factor = 0.61;                  ///< CGAL cell_size / target edge (circumradius bound, methods.md s.7)
-  double facet_size_factor = 0.58;                 ///< CGAL facet_size / target edge (methods.md s.7)
+  double cell_size_factor = 0.61;                  ///< CGAL cell_size / target edge (circumradius bound: sqrt(3/8) h)
+  double facet_size_factor = 0.58;                 ///< CGAL facet_size / target edge (h / sqrt(3))
   double min_dihedral_target_deg = 10.0;           ///< sliver perturbation and exudation bound [deg]
   bool perturb = true;                             ///< CGAL sliver perturbation before exudation
   double optimise_time_limit_s = 0;                ///< time limit of perturbation and of exudation, 0 = none [s]

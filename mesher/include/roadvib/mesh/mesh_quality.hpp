@@ -30,7 +30,7 @@ struct MeshStats {
   double min_volume_m3 = 0;                       ///< smallest element volume
   double free_surface_area_m2 = 0;                ///< soil surface outside the road + shell top + soil under road
   /// Per refined region: fraction of the tetrahedron edges with both ends in the box that are at most
-  /// 1.2 x its target size (issue 3 asks for at least 0.95).
+  /// 1.2 x its target size (the mesher tests require at least 0.95).
   std::map<std::string, double> refined_edge_fraction;
 };
 

@@ -1,6 +1,6 @@
 // Explicit central difference (leapfrog: velocities at half steps) for M u'' + C u' + D u' + K u = f
 // with a diagonal (lumped) mass M, sparse K, sparse damping C (e.g. beta K per region) and a diagonal
-// dashpot D (the lumped absorbing boundary). Two damping treatments (methods.md section 4):
+// dashpot D (the lumped absorbing boundary). Two damping treatments:
 //
 // (a) lagged:   C acts on v_{n-1/2} (explicit), D on the centred velocity (diagonal, so still explicit).
 //               Stable for dt <= 2/omega_max (sqrt(1 + xi^2) - xi), xi = lambda_max(M^-1 C)/(2 omega_max)

@@ -16,7 +16,8 @@ struct Material {
   double mu_Pa() const { return E_Pa / (2 * (1 + nu)); }
   double cs_m_s() const;
   double cp_m_s() const;
-  /// Damping ratio of C = beta K at frequency f: xi(f) = beta pi f (methods.md section 4).
+  /// Damping ratio of C = beta K at frequency f: xi(f) = beta pi f (grows with frequency: the
+  /// loss factor 2 xi is right only near the f that set beta).
   double damping_ratio(double f_hz) const;
 
   /// From wave speeds; throws InputError(item) when Cp <= Cs sqrt(2) is violated so that nu is

@@ -1,7 +1,7 @@
 // Implicit Newmark time stepping, average acceleration (beta = 1/4, gamma = 1/2: unconditionally
 // stable, second order, no numerical damping), for the linear system M u'' + C u' + K u = f(t) with a
 // constant step: the effective matrix K + (2/dt) C + (4/dt^2) M is factorised once (the paper's
-// scheme; methods.md section 4: period elongation about (omega dt)^2 / 12).
+// scheme; period elongation about (omega dt)^2 / 12: +0.5 % at 25 steps per period).
 #pragma once
 
 #include <memory>

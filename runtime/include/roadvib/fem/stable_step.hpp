@@ -2,7 +2,7 @@
 // of M^-1 K by Lanczos (estimate plus residual bound, capped by a Gershgorin bound), and the limits
 //   undamped:               dt <= 2 / omega_max                               (Belytschko, Liu, Moran,
 //   damping velocity lagged: dt <= 2 / omega_max (sqrt(1 + xi^2) - xi)        Nonlinear Finite Elements,
-//                                 xi = lambda_max(M^-1 C) / (2 omega_max)      section 6.2; methods.md s.4)
+//                                 xi = lambda_max(M^-1 C) / (2 omega_max)      section 6.2)
 // For C = beta K, xi = beta omega_max / 2. For a general C the lagged limit is a sufficient bound,
 // from lambda_max(M^-1 (dt/2 C + dt^2/4 K)) <= dt/2 lambda_C + dt^2/4 omega_max^2 < 1.
 #pragma once

@@ -1,7 +1,7 @@
-// Assembly of the ground step's linear system over a GroundMesh (paper section 3; issue 4):
+// Assembly of the ground step's linear system over a GroundMesh (paper section 3):
 //   K  stiffness, M consistent mass, C = sum over regions r of beta_r K_r (paper eqs. 1-3) plus the
-//   Lysmer-Kuhlemeyer dashpots of the infinite-element ring (traction -rho Cp v_n - rho Cs v_t on the ring
-//   faces, methods.md section 3, with rho Cp, rho Cs of the region owning the face),
+//   Lysmer-Kuhlemeyer (1969) dashpots of the infinite-element ring (traction -rho Cp v_n - rho Cs v_t on
+//   the ring faces, with rho Cp, rho Cs of the region owning the face),
 // all on the reduced unknowns of DofMap (ties eliminated, u = T u_r: K_r = T^T K T, etc.), built from the
 // generated element kernels (fem/element_kernel.hpp). The sparsity is computed once from the connectivity and
 // the element matrices are added in place (block_pattern.hpp); M and C keep only their nonzero entries.

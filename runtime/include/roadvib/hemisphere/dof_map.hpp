@@ -36,8 +36,6 @@ class DofMap {
 
   /// u = T u_r: nodal values (3 per mesh node) from the reduced unknowns.
   Eigen::VectorXd expand(const Eigen::VectorXd& u_reduced) const;
-  /// f_r = T^T f: a nodal force vector (3 per mesh node) onto the reduced unknowns.
-  Eigen::VectorXd restrict_force(const Eigen::VectorXd& f_nodes) const;
   /// The reduced vector of a field given at every free node by value(node, direction) (tied nodes follow).
   template <class F>
   Eigen::VectorXd reduced_from_nodes(F value) const {

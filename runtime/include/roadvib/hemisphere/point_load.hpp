@@ -1,4 +1,4 @@
-// Point-load mode of the ground step (issue 4, item 5; the `lamb` example): a layered or homogeneous
+// Point-load mode of the ground step (the `lamb` example): a layered or homogeneous
 // half-space on the mesher's hemisphere (no road) with its absorbing ring, a Ricker point force at the
 // surface centre pointing down (-z), receivers on the surface along +y; implicit Newmark (consistent mass,
 // the paper's scheme) or explicit central difference (diagonal mass: row sums for tet4 and wedge6, HRZ for
@@ -34,8 +34,8 @@ struct PointLoadCase {
   /// wedge15 is exact for linear fields only: at a few nodes per wavelength it is far less accurate than the
   /// consistent mass (216-248 % against 28-38 % on test_lamb_scaled's case), hence "auto".
   std::string explicit_mass = "auto";
-  double dt_s = 0;                  ///< 0 -> implicit: 1 / (25 f_max) (Newmark period error ~0.5 % at f_max,
-                                    ///<      methods.md s.4); explicit: 0.95 of the stable limit
+  double dt_s = 0;                  ///< 0 -> implicit: 1 / (25 f_max) (Newmark period error ~0.5 % at f_max:
+                                    ///<      (omega dt)^2 / 12); explicit: 0.95 of the stable limit
   bool ring_dashpots = true;        ///< false: the ring's outer faces are left free (tests of the border)
   double fmax_hz = 0;               ///< 0 -> 2.5 f0
   double radius_m = 30.0;
@@ -49,7 +49,7 @@ struct PointLoadCase {
 /// The defaults filled in and the inputs validated (InputError naming the option).
 PointLoadCase resolved(const PointLoadCase& c);
 
-/// Ricker wavelet F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2) (issue 4, item 5).
+/// Ricker wavelet F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2).
 double ricker(double t_s, double f0_hz, double t0_s, double F0_N);
 
 /// Receiver name for a distance: 8 -> "r8m", 2.5 -> "r2.5m".

@@ -1,4 +1,4 @@
-// Receivers of the ground step at any coordinates (issue 4, item 4): the element containing the point is
+// Receivers of the ground step at any coordinates: the element containing the point is
 // found by a bounding-box grid search and the inverse isoparametric map (Newton on x(xi) = p), and the
 // field is interpolated with that element's shape functions (not the nearest node). Output: receivers.csv
 // with t_s then NAME_ux_m, NAME_uy_m, NAME_uz_m, NAME_vx_m_s, ..., NAME_az_m_s2 per receiver.
@@ -71,7 +71,7 @@ class ReceiverRecorder {
   const std::vector<double>& t_s() const { return t_; }
   /// Component c of receiver r: 0-2 u x y z [m], 3-5 v [m/s], 6-8 a [m/s^2].
   const std::vector<double>& series(std::size_t r, int c) const { return data_[9 * r + static_cast<std::size_t>(c)]; }
-  /// The table of receivers.csv (header of issue 4).
+  /// The table of receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2 per receiver).
   Table table() const;
 
  private:

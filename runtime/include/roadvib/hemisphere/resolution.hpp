@@ -1,7 +1,7 @@
-// The resolution check printed before stepping (issue 4, item 3): per region, elements and nodes per shear
+// The resolution check printed before stepping: per region, elements and nodes per shear
 // wavelength lambda_S = Cs / f_max, from the corner-to-corner edge lengths of its elements. Guidance
-// (methods.md section 5): 10 nodes per wavelength give 7.6 % S-wave phase error with 4-node tets (consistent
-// mass) but 0.9 % with 10-node tets (h = lambda / 5). For an explicit run also the Courant number
+// (dispersion analysis of tetrahedra): 10 nodes per wavelength give 7.6 % S-wave phase error with 4-node
+// tets (consistent mass) but 0.9 % with 10-node tets (h = lambda / 5). For an explicit run also the Courant number
 // Cp dt / h_min per region (h_min: its shortest corner-to-corner edge); the stability limit itself comes from
 // the assembled system (fem/stable_step.hpp), the Courant number says which region sets it.
 #pragma once

@@ -1,5 +1,5 @@
-// Post-processing of the ground step's receiver histories (issue 6, item 3). Input: a Table in the
-// issue-4 layout (t_s, then per receiver NAME_ux_m, NAME_uy_m, NAME_uz_m, NAME_vx_m_s, NAME_vy_m_s,
+// Post-processing of the ground step's receiver histories. Input: a Table in the
+// receivers.csv layout (t_s, then per receiver NAME_ux_m, NAME_uy_m, NAME_uz_m, NAME_vx_m_s, NAME_vy_m_s,
 // NAME_vz_m_s, NAME_ax_m_s2, ...): the FEM's own velocity columns are used, never differentiated
 // displacement. Each velocity is high-passed (zero-phase Butterworth, paper section 4: removes the
 // permanent displacement's drift), optionally low-passed, then PPV, peak vector sum, dominant frequency

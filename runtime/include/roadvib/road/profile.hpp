@@ -1,4 +1,4 @@
-// Road profile along one wheel path: height z = h(x) in m and slope dh/dx (issue 2, deliverable 3).
+// Road profile along one wheel path: height z = h(x) in m and slope dh/dx.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // A small description of a road profile (what an example or a case file gives) and its factory.
-// Defaults: the validation case of shared/reference/validation-case.md (trapezoid 54 mm high,
-// 0.5 m up / 0.7 m flat / 0.5 m down, total 1.7 m, starting at x = 0).
+// Defaults: the validation case of Ducarne, Ainalis and Kouroussis (trapezoid 54 mm high, 1.7 m long;
+// representative ramps 0.5 m up / 0.7 m flat / 0.5 m down), starting at x = 0.
 #pragma once
 
 #include <optional>

@@ -1,5 +1,5 @@
 // Factories of the deterministic road profiles: flat, trapezoidal plateau, half-sine bump,
-// one-minus-cosine hump, step, pothole, CSV table (issue 2, deliverable 3).
+// one-minus-cosine hump, step, pothole, CSV table.
 // Every factory validates its arguments and throws roadvib::InputError naming the bad argument.
 #pragma once
 

@@ -1,11 +1,11 @@
 // A rectilinear box of hexahedral spectral elements (tensor product of three 1D element partitions) for
 // the ground step's explicit solver: z up, the free surface at z = 0, the box below it. Element edges may be
-// non-uniform so that layer interfaces (and, later, road layers) fall on element faces. Each element is an
+// non-uniform so that soil layer interfaces fall on element faces. Each element is an
 // axis-aligned brick, so its Jacobian is diagonal and constant (the reason this solver is fast).
 //
-// Faces: z = 0 is traction-free; each of the other five is absorbing (Lysmer-Kuhlemeyer dashpots,
-// methods.md section 3), a symmetry plane (normal displacement zero: a load and a model symmetric about
-// it, e.g. Lamb's problem in one quarter), free, or fixed (all displacements zero; for tests).
+// Faces: z = 0 is traction-free; each of the other five is absorbing (dashpots of Lysmer and
+// Kuhlemeyer 1969), a symmetry plane (normal displacement zero: a load and a model symmetric about it,
+// e.g. Lamb's problem in one quarter), free, or fixed (all displacements zero; for tests).
 #pragma once
 
 #include <array>

@@ -2,7 +2,7 @@
 // tensor-product Lagrange basis on its GLL nodes (not the nearest node). Records, after each step, the
 // state at the step's start t_n: u_n, the centred velocity (v_{n-1/2} + v_{n+1/2}) / 2 and the
 // acceleration (v_{n+1/2} - v_{n-1/2}) / dt (the leapfrog's own, consistent with its update).
-// Table layout of issue 4: t_s, then NAME_ux_m, NAME_uy_m, NAME_uz_m, NAME_vx_m_s, ..., NAME_az_m_s2.
+// Table layout of receivers.csv: t_s, then NAME_ux_m, NAME_uy_m, NAME_uz_m, NAME_vx_m_s, ..., NAME_az_m_s2.
 #pragma once
 
 #include <array>

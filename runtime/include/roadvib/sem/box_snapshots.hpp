@@ -1,4 +1,4 @@
-// Wavefield snapshots of the spectral-element box for ParaView (issue 4, item 4): every N steps the
+// Wavefield snapshots of the spectral-element box for ParaView: every N steps the
 // displacement and velocity on the GLL nodes, either of the free surface (quads between neighbouring GLL
 // nodes) or of the whole model (hexahedra between neighbouring GLL nodes), as VTU files under
 // DIR/snapshots/ and a PVD collection DIR/<name>.pvd with their times.

@@ -1,6 +1,6 @@
 // Isotropic elastic spectral elements on a BoxGrid: diagonal (GLL) mass, matrix-free stiffness action by sum
-// factorisation, Lysmer-Kuhlemeyer dashpots on the absorbing faces (diagonal: the faces are axis-aligned,
-// so the normal is a coordinate axis; methods.md section 3), optional boundary springs (viscous-spring
+// factorisation, Lysmer-Kuhlemeyer (1969) dashpots on the absorbing faces (diagonal: the faces are
+// axis-aligned, so the normal is a coordinate axis), optional boundary springs (viscous-spring
 // boundary, Liu et al. 2006), stiffness-proportional damping C = beta K per region (paper eqs. 1-3).
 //
 // The element force is f_e = sum_q w_q |J| B_q^T sigma(B_q u_e) with GLL quadrature on the GLL nodes
@@ -70,7 +70,8 @@ class ElasticBox {
   bool has_damping() const { return has_beta_; }
 
   /// Viscous-spring boundary on the absorbing faces: K_N = alpha_N G / R normal, K_T = alpha_T G / R
-  /// tangential per unit area, R the distance from `source` to the node (Liu et al. 2006, methods.md s.3).
+  /// tangential per unit area, R the distance from `source` to the node (Liu et al., Earthquake Eng. Eng.
+  /// Vib. 5 (2006) 93).
   void set_boundary_springs(const std::array<double, 3>& source_m, double alpha_n = 1.33, double alpha_t = 0.67);
 
   /// f -= K (u + beta v) over all elements (beta of each element's region; v may be null: f -= K u).

@@ -10,7 +10,7 @@
 // the damped elements alone with their largest beta, and the undamped bound 2 / omega_max all elements:
 // a stiff undamped asphalt does not combine with the soil's beta.
 //
-// Band-limited damping (optional, damping_tau_s > 0; methods.md section 4: "damping only the resolved band"):
+// Band-limited damping (optional, damping_tau_s > 0: damping only the resolved band):
 // the damping force acts on the velocity low-passed at f_c = 1 / (2 pi tau), beta K w with tau w' + w = v,
 // a standard linear solid whose complex modulus K (1 + i omega beta / (1 + i omega tau)) is the paper's
 // Kelvin-Voigt K (1 + i omega beta) (eqs. 1-3) to O(omega tau) below f_c, while the modes above f_c see a

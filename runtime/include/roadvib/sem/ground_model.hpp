@@ -1,4 +1,4 @@
-// The paper's ground model on the spectral-element box (issue 5): horizontal soil layers over a
+// The paper's ground model on the spectral-element box: horizontal soil layers over a
 // half-space, and a layered road strip along x standing on the soil (z from 0 to the road thickness, as the
 // mesher builds it); air beside the road is void. Frame of mesh/ground_mesh.hpp: z up, soil surface z = 0,
 // x along the road with x = 0 at the obstacle, y = 0 the wheel path's centre line (the truck's axis), the

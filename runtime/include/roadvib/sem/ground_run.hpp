@@ -1,10 +1,10 @@
-// The ground step for moving tyre loads (issue 5): the layered soil and road on the spectral-element box,
+// The ground step for moving tyre loads: the layered soil and road on the spectral-element box,
 // the vehicle step's contact forces as moving pressures, explicit leapfrog, receivers and snapshots.
 //
-// The sustained weight without drift (issue 5, item 3): with pure dashpots a static load drives the model at
+// The sustained weight without drift: with pure dashpots a static load drives the model at
 // a constant velocity ~ P / (rho c A). Here, with the total force, (a) the absorbing faces get the springs of
 // the viscous-spring boundary (ElasticBox::set_boundary_springs: K = alpha G / R per unit area, Liu et al.
-// 2006; methods.md section 3; the caller sets them on the model), so a standing load settles to a static
+// 2006; the caller sets them on the model), so a standing load settles to a static
 // deflection, and (b) the loads are switched on smoothly (raised cosine
 // over ramp_s) while the truck is still on the flat road, so that the switch-on transient has decayed before
 // the obstacle. With the dynamic part only there is no sustained load at all.
@@ -69,7 +69,7 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
                                   const std::function<void(double, std::vector<std::pair<std::size_t, double>>&)>& load,
                                   const GroundRunCase& c, std::ostream& log, OutputDir* dir = nullptr);
 
-/// Resolution check of a ground model (issue 4 item 3, issue 5): per region elements and GLL points per
+/// Resolution check of a ground model: per region elements and GLL points per
 /// shear wavelength at f_max, the Courant number of the step; layered road elements are reported per layer
 /// with the GLL spacing through the thickness.
 /// With `fine` (one flag per element) the flagged elements' Courant number uses dt / substeps.

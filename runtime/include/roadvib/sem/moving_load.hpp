@@ -1,8 +1,8 @@
-// Moving tyre loads on the spectral-element box (issue 5, item 2): each axle's force history of the vehicle
+// Moving tyre loads on the spectral-element box: each axle's force history of the vehicle
 // step becomes a uniform pressure over two wheel contact patches (length along x, width along y) on the free
 // surface z = 0, left and right of the wheel path's centre line a track width apart, half the axle force each
-// (paper section 3; patch and track of ../shared/reference/validation-case.md). Forces and axle positions
-// are interpolated linearly in time between the file's samples.
+// (paper section 3; patch size and track width: the validation case's representative truck data). Forces
+// and axle positions are interpolated linearly in time between the file's samples.
 //
 // Consistent nodal forces: f_ab = -p \int_{patch ∩ element} l_a(xi(x)) l_b(eta(y)) dx dy on the element's top
 // face (z component, downward), the GLL Lagrange basis l of order N. The integrand is a product of two 1D

@@ -53,10 +53,10 @@ struct PointLoadBoxResult {
 /// Builds the box, steps and records; log lines go to `log`; snapshots (if asked for) into `dir`.
 PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& c, std::ostream& log, OutputDir* dir = nullptr);
 
-/// Ricker wavelet F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2) (issue 4, item 5).
+/// Ricker wavelet F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2).
 double ricker_n(double t_s, double f0_hz, double t0_s, double F0_N);
 
-/// Resolution check of a box (issue 4, item 3): per region, elements and GLL points per shear wavelength
+/// Resolution check of a box: per region, elements and GLL points per shear wavelength
 /// at f_max and the Courant number Cp dt / dx_min; warnings where below 5 points per wavelength.
 std::vector<std::string> box_resolution(const ElasticBox& box, double fmax_hz, double dt_s,
                                         std::vector<std::string>& warnings);

@@ -1,6 +1,6 @@
 // Envelope of a road profile under a rigid convex cam (a superellipse; the circle is c = 2, a = b = R0):
 //   w(x) = max over |xi| <= a of [h(x + xi) + g(xi)] - b,   g(xi) = b (1 - |xi/a|^c)^(1/c)
-// (rolling rigid disc: methods.md section 2; elliptical cam: Schmeitz, PhD thesis TU Delft 2004, ch. 4;
+// (rolling rigid disc: the circle c = 2; elliptical cam: Schmeitz, PhD thesis TU Delft 2004, ch. 4;
 // Pacejka, Tire and Vehicle Dynamics 3rd ed., 10.1.3). By the envelope theorem its slope is
 // dw/dx = h'(x + xi*) = -g'(xi*), xi* the arg-max (the cam's tangent at the contact point); the first
 // form is used at smooth maxima, the second at profile corners. EnvelopeTable tabulates w and its slope adaptively for cubic Hermite lookup.

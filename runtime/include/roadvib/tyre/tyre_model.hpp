@@ -1,5 +1,5 @@
-// Tyre-road contact models in the vertical x-z plane, one wheel (issue 2, deliverable 4;
-// shared/reference/methods.md section 2): point follower, rolling rigid disc, tandem elliptical cams.
+// Tyre-road contact models in the vertical x-z plane, one wheel: point follower (Lombaert's lumped tyre),
+// rolling rigid disc, tandem elliptical cams (Schmeitz 2004; Pacejka, Tire and Vehicle Dynamics 3rd ed., 10.1).
 #pragma once
 
 #include <memory>
@@ -18,7 +18,7 @@ struct TyreParams {
   double cam_b_m = 0;           // cam half height b_e (0: = R0)
   double cam_c = 1.8;           // cam exponent c_e (>= 1: convex)
   double cam_ls_m = 0;          // distance between the two cams l_s (0: 0.8 x contact length)
-  double contact_length_m = 0.20;  // contact patch length, m (validation-case.md)
+  double contact_length_m = 0.20;  // contact patch length, m (validation case, representative)
 };
 
 /// Force of the road ON the wheel, ground frame, and its derivatives for the Newton Jacobian.

@@ -22,7 +22,7 @@ struct ParameterInfo {
   double default_value;          // default, SI
   std::string_view unit;         // e.g. "kg"
   std::string_view description;  // one line
-  std::string_view status;       // "seed", "source" or "representative" (validation-case.md)
+  std::string_view status;       // "seed" (stated in the paper), "source" (another named document) or "representative"
 };
 
 /// A generalized coordinate: free (integrated) or imposed (explicit function of time).

@@ -25,9 +25,9 @@ std::vector<std::string> check_definition(const ElementDef& e);
 
 /// Above unroll_limit (upper-triangle stiffness entries x stiffness points) the B^T D B accumulation is
 /// a node-pair loop over the generated gradients instead of unrolled code; J, adj J and the gradients
-/// stay unrolled. Measured with bench_element_kernels (fem/README.md): the loop is faster for tet10, wedge6
-/// and hex8 (1.3-1.5x) and compiles in half the time; full unrolling wins only for tet4 (78 x 1 entries,
-/// 2-3x); wedge15 unrolled (1035 x 21) takes minutes and gigabytes to compile. Hence 500: tet4 only.
+/// stay unrolled. Measured with bench_element_kernels (one build per limit): the loop is faster for tet10,
+/// wedge6 and hex8 (1.3-1.5x) and compiles faster; full unrolling wins only for tet4 (78 x 1 entries,
+/// 2-3x); unrolled wedge15 (1035 x 21) is very costly to compile. Hence 500: tet4 only.
 inline constexpr long kDefaultUnrollLimit = 500;
 KernelCode emit_kernel(const ElementDef& e, const std::string& banner, long unroll_limit = kDefaultUnrollLimit);
 /// element_kernels.hpp (declarations of the kernel objects) and registry.cpp (element_kernel()).

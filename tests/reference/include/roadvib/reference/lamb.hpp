@@ -3,7 +3,7 @@
 //
 // Conventions: z up, r outward from the load. Step responses are for an UPWARD unit step force H(t)
 // (Kausel 2013, "Lamb's problem at its simplest", Proc. R. Soc. A 469: 20120462, sign convention of his
-// section 2). Ricker responses are for the DOWNWARD force of the issue-4 `lamb` executable,
+// section 2). Ricker responses are for the DOWNWARD force of the `lamb` executable,
 // F(t) = F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2) pointing along -z, taken to act at all
 // times (its value at t = 0, F0 (1 - 2 pi^2 f0^2 t0^2) exp(-pi^2 f0^2 t0^2), is the error made by a
 // solver that switches it on at t = 0; below 1e-6 F0 for t0 >= 1.35 / f0).
@@ -52,7 +52,7 @@ LambArrivals lamb_arrivals(const HalfSpace& hs, double r_m);
 /// form of the published MATLAB port is corrected).
 LambStep lamb_step_dimensionless(double poisson, double tau);
 
-/// Pekeris (1955) vertical displacement for nu = 1/4 (methods.md section 6): same convention as above.
+/// Pekeris (1955) vertical displacement for nu = 1/4: same convention as above.
 double pekeris_uz_dimensionless(double tau);
 
 /// Independent numerical Cagniard-de Hoop evaluation (double integral reduced to one integral over the
