@@ -1,4 +1,4 @@
-# Issue-5 benchmark: the paper's ground model at 50 Hz under the truck's loads (runs the stage executables).
+# Ground-step benchmark: the paper's ground model at 50 Hz under the truck's loads (runs the stage executables).
 if(TARGET roadvib_sem)
   find_package(nlohmann_json REQUIRED)
   roadvib_add_bench(bench_ground_response SOURCES ground_response_bench.cpp stage_runner.cpp
