@@ -1,9 +1,9 @@
 // bench_ground_response: the ground-step benchmark. The paper's ground model (layered soil and road with the
 // representative data of the validation case, receivers every metre from 0 to 24 m) under the truck's tyre loads
 // over the 1.7 m x 54 mm plateau at 30 km/h, for the time the truck needs to cross the plateau plus the
-// waves' travel past 24 m (ground_response's default window), at f_max = 50 Hz. Runs the two stage
-// executables (truck_over_bump, ground_response) as child processes and prints, from ground_response's
-// run.json and the child's rusage: DOFs, factor nonzeros (none: explicit, diagonal mass, matrix-free
+// waves' travel past 24 m (ground_response's default window), at f_max = 50 Hz. Calls the two stages
+// (stages/vehicle, stages/ground) as the pipeline does, and prints, from the ground stage's run.json and the
+// stage call's measurement (time, each stage's own peak resident size): DOFs, factor nonzeros (none: explicit, diagonal mass, matrix-free
 // stiffness), peak memory, time step and road substeps, time per step, setup, stepping and total wall
 // time, whether the resolution check passes, and the verdict against the target (10 min, 8 GiB on 2 cores).
 //
@@ -14,9 +14,12 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
-#include "stage_runner.hpp"
+#include "ground_stage.hpp"
+#include "stage_call.hpp"
+#include "vehicle_stage.hpp"
 
 int main(int argc, char** argv) {
   using namespace roadvib;
@@ -31,28 +34,29 @@ int main(int argc, char** argv) {
   app.add_flag("--no-lts", no_lts, "no local time stepping: the whole model at the asphalt's explicit step");
   CLI11_PARSE(app, argc, argv);
 
-  const auto bin = pipeline::executable_dir().parent_path() / "examples";
   const std::filesystem::path dir(out);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto log = dir / "bench.log";
-  auto stage = [&](const std::string& name, const std::vector<std::string>& args) {
+  auto stage = [&](const std::string& name, const std::function<void()>& body) {
     std::printf("running %s (log %s)\n", name.c_str(), log.c_str());
     std::fflush(stdout);
-    auto r = pipeline::run_stage(name, bin / name, args, log);
-    if (r.exit_code != 0) {
-      std::fprintf(stderr, "%s failed (exit %d); see %s\n", name.c_str(), r.exit_code, log.c_str());
+    try {
+      return pipeline::call_stage(name, log, "  " + name, body);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
       std::exit(1);
     }
-    return r;
   };
-  const auto veh = stage("truck_over_bump", {"--speed-kmh", fmt::format("{}", speed), "--out", (dir / "vehicle").string()});
-  std::vector<std::string> g{"--forces", (dir / "vehicle" / "contact_forces.csv").string(), "--fmax-hz",
-                             fmt::format("{}", fmax), "--receivers-m", "0:24", "--snapshot-every", "0",
-                             "--out", (dir / "ground").string()};
-  if (duration > 0) g.insert(g.end(), {"--duration-s", fmt::format("{}", duration)});
-  if (no_lts) g.push_back("--local-time-stepping=false");
-  const auto gr = stage("ground_response", g);
+  stages::VehicleStageCase vc;
+  vc.vehicle.speed_kmh = speed, vc.out = (dir / "vehicle").string();
+  const auto veh = stage("truck_over_bump", [&] { stages::run_vehicle_stage(vc); });
+  std::printf("\n");
+  stages::GroundCase gc;
+  gc.forces = (dir / "vehicle" / "contact_forces.csv").string(), gc.fmax = fmax, gc.receivers = "0:24";
+  gc.snapshot_every = 0, gc.out = (dir / "ground").string(), gc.duration = duration, gc.lts = !no_lts;
+  const auto gr = stage("ground_response", [&] { stages::run_ground_stage(gc); });
+  std::printf("\n");
   std::ifstream in(dir / "ground" / "run.json");
   const auto j = nlohmann::json::parse(in);
   const double steps = j.at("steps").get<double>(), stepping = j.at("stepping_s").get<double>();

@@ -23,7 +23,7 @@ struct PlannedScenario {
 };
 
 /// The paper's scenarios: trapezoid 30 km/h, the half-sine bump at 30 km/h (H = 54 mm and H = 120 mm,
-/// L = 1.7 m: validation-case.md, the paper's "(120 mm)" is ambiguous), trapezoid 60 km/h.
+/// L = 1.7 m as in the validation case; the paper's "(120 mm)" is ambiguous), trapezoid 60 km/h.
 std::vector<Scenario> default_scenarios();
 /// The default speed sweep of the base obstacle, km/h (quick: a shorter list).
 std::vector<double> default_sweep_km_h(bool full);
