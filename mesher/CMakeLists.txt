@@ -1,5 +1,6 @@
 # roadvib_mesher: the CGAL-built hemispherical ground model. CGAL stays inside interior_cgal.cpp;
-# the other sources (shell, road, ties, quality, VTU, JSON, TOML) are plain C++.
+# the other sources (shell, road, ties, quality, VTU, JSON, TOML) are plain C++. Reference elements, shape
+# functions and det J come from the generated kernels (roadvib_element_kernels, elements/ is added first).
 find_package(CGAL REQUIRED)
 option(ROADVIB_MESHER_PARALLEL "CGAL Mesh_3 Parallel_tag through TBB (libtbb-dev), used with --parallel" ON)
 add_library(roadvib_mesher_cgal STATIC src/interior_cgal.cpp)
@@ -19,5 +20,5 @@ file(GLOB ROADVIB_MESHER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM ROADVIB_MESHER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/interior_cgal.cpp)
 add_library(roadvib_mesher STATIC ${ROADVIB_MESHER_SOURCES})
 target_include_directories(roadvib_mesher PUBLIC include)
-target_link_libraries(roadvib_mesher PUBLIC roadvib_common PRIVATE roadvib_mesher_cgal tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(roadvib_mesher PUBLIC roadvib_common roadvib_element_kernels PRIVATE roadvib_mesher_cgal tomlplusplus::tomlplusplus fmt::fmt)
 roadvib_warnings(roadvib_mesher)

@@ -1,14 +1,42 @@
-// Order 2: the interior's tet4 become tet10 (VTK order) with one node at the middle of each edge; the
-// mid-edge nodes of edges on the inner sphere are moved onto the sphere (isoparametric boundary,
-// Zienkiewicz & Taylor vol. 1, ch. 6), keeping z on the layer circles so no layer is crossed.
+// Order 2: the interior's tet4 become tet10 (VTK order) with one node at the middle of each edge (where the
+// tet4 map puts the tet10's reference node, both from the generated kernels); the mid-edge nodes of edges on
+// the inner sphere are moved onto the sphere (isoparametric boundary, Zienkiewicz & Taylor vol. 1, ch. 6),
+// keeping z on the layer circles so no layer is crossed.
+#include <array>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "parts.hpp"
 #include "roadvib/mesh/element.hpp"
+#include "roadvib/mesh/kernels.hpp"
 
 namespace roadvib::mesh::detail {
+
+namespace {
+
+/// Corner weights of the tet10 mid-edge node on local edge k: the tet4 shape functions at the tet10's
+/// reference node 4 + k (tetrahedra: kernel node order = mesh node order, kernels.hpp).
+std::array<std::array<double, 4>, 6> mid_edge_weights() {
+  const fem::ElementKernel &lin = kernel_of(ElementType::tet4), &quad = kernel_of(ElementType::tet10);
+  std::array<std::array<double, 4>, 6> w{};
+  for (int k = 0; k < 6; ++k) lin.shape_values(quad.nodes_xi + 3 * (4 + k), w[static_cast<std::size_t>(k)].data());
+  return w;
+}
+
+/// sum_c w_c P_c over the corners with w_c != 0, in corner order (for weights 1/2, 1/2 exactly (P_a + P_b) / 2).
+Vec3 weighted_point(const GroundMesh& m, const std::size_t* corners, const std::array<double, 4>& w) {
+  Vec3 p{0, 0, 0};
+  bool first = true;
+  for (std::size_t c = 0; c < 4; ++c) {
+    if (w[c] == 0.0) continue;
+    for (std::size_t i = 0; i < 3; ++i) p[i] = first ? w[c] * m.nodes[corners[c]][i] : p[i] + w[c] * m.nodes[corners[c]][i];
+    first = false;
+  }
+  return p;
+}
+
+}  // namespace
 
 void make_quadratic_interior(GroundMesh& m) {
   const double ri = m.inner_radius_m;
@@ -28,15 +56,16 @@ void make_quadratic_interior(GroundMesh& m) {
   std::unordered_map<std::uint64_t, std::size_t> mid;
   mid.reserve(7 * lin.size());
   const auto& edges = local_edges(ElementType::tet10);
+  const auto weights = mid_edge_weights();
   for (std::size_t e = 0; e < lin.size(); ++e) {
     const std::size_t* v = lin.nodes(e);
     quad.connectivity.insert(quad.connectivity.end(), v, v + 4);
-    for (const auto& ed : edges) {
-      const std::size_t a = v[ed[0]], b = v[ed[1]];
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const std::size_t a = v[edges[k][0]], b = v[edges[k][1]];
       auto [it, fresh] = mid.try_emplace(edge_key(a, b), m.nodes.size());
       if (fresh) {
         const Vec3 pa = m.nodes[a], pb = m.nodes[b];
-        Vec3 p{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
+        Vec3 p = weighted_point(m, v, weights[k]);
         if (sphere_edges.count(edge_key(a, b))) {
           if (pa[2] == pb[2] && is_plane(pa[2])) {
             const double rh = std::hypot(p[0], p[1]), rc = std::sqrt(ri * ri - p[2] * p[2]);

@@ -1,14 +1,19 @@
-// Element volumes, dihedral angles, Jacobian ratios and per-region statistics of a GroundMesh.
+// Element volumes and Jacobian ratios (through the generated kernels), dihedral angles and per-region
+// statistics of a GroundMesh.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "roadvib/mesh/element.hpp"
+#include "roadvib/mesh/kernels.hpp"
 #include "roadvib/mesh/mesh_quality.hpp"
 
 namespace roadvib::mesh {
 
 namespace {
+
+constexpr int kMaxVolumePoints = 32;  // points of the largest volume rule (wedge15: 21)
 
 Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 Vec3 cross(const Vec3& a, const Vec3& b) {
@@ -16,25 +21,6 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-
-/// det J at each quadrature point times its weight.
-std::vector<double> det_j(const GroundMesh& m, const ElementBlock& b, std::size_t e) {
-  const int n = nodes_per_element(b.type);
-  const std::size_t* v = b.nodes(e);
-  std::vector<double> out;
-  double N[15], dN[15][3];
-  for (const auto& q : quadrature(b.type)) {
-    shape_functions(b.type, q.xi, N, dN);
-    double J[3][3] = {};
-    for (int i = 0; i < n; ++i)
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) J[r][c] += m.nodes[v[i]][static_cast<std::size_t>(r)] * dN[i][c];
-    const double d = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) - J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-                     J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
-    out.push_back(d * q.weight);
-  }
-  return out;
-}
 
 /// Dihedral angle [rad] along edge (a, b) between the planes (a, b, c) and (a, b, d).
 double dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -56,26 +42,21 @@ const std::vector<std::array<int, 4>>& corner_stars(ElementType t) {
 }  // namespace
 
 double element_volume(const GroundMesh& m, const ElementBlock& b, std::size_t e) {
-  if (b.type == ElementType::tet4) {
-    const std::size_t* v = b.nodes(e);
-    return dot(sub(m.nodes[v[1]], m.nodes[v[0]]), cross(sub(m.nodes[v[2]], m.nodes[v[0]]), sub(m.nodes[v[3]], m.nodes[v[0]]))) / 6.0;
-  }
-  double vol = 0;
-  for (double d : det_j(m, b, e)) vol += d;
-  return vol;
+  double X[3 * kMaxElementNodes];
+  kernel_coordinates(m, b.type, b.nodes(e), X);
+  return kernel_of(b.type).volume(X);
 }
 
 double element_jacobian_ratio(const GroundMesh& m, const ElementBlock& b, std::size_t e) {
-  if (b.type == ElementType::tet4) {  // affine: det J constant
-    const double v = element_volume(m, b, e);
-    return v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
-  }
-  const auto d = det_j(m, b, e);
-  const auto& q = quadrature(b.type);
+  const fem::ElementKernel& k = kernel_of(b.type);
+  double X[3 * kMaxElementNodes], det[kMaxVolumePoints];
+  if (k.mass_rule.n_points > kMaxVolumePoints) throw std::logic_error("element_jacobian_ratio: too many points");
+  kernel_coordinates(m, b.type, b.nodes(e), X);
+  k.jacobian_determinants(X, det);
   double mn = 1e300, mx = 0;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    mn = std::min(mn, d[i] / q[i].weight);
-    mx = std::max(mx, std::abs(d[i] / q[i].weight));
+  for (int q = 0; q < k.mass_rule.n_points; ++q) {
+    mn = std::min(mn, det[q]);
+    mx = std::max(mx, std::abs(det[q]));
   }
   return mx > 0 ? mn / mx : 0.0;
 }

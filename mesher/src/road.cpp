@@ -1,14 +1,17 @@
 // The road: a structured block of hex8 on top of the soil surface (layers top to bottom, each with at
 // least one element through its thickness, about road_size_m in plane), with grid lines through the
 // requested road-top points. Its bottom nodes are tied to the soil surface faces below them: the weights
-// are the soil face's shape functions at the node, so any field linear in x, y, z passes the tie exactly.
+// are the soil face's shape functions at the node (its generated face kernel), so any field linear in x, y, z
+// passes the tie exactly.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 
 #include "parts.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/mesh/element.hpp"
+#include "roadvib/mesh/kernels.hpp"
 
 namespace roadvib::mesh::detail {
 
@@ -29,14 +32,14 @@ std::vector<double> grid(std::vector<double> breaks, double h) {
   return g;
 }
 
-/// Barycentric coordinates (1-a-b, a, b) of (x, y) in the triangle p0 p1 p2 (plan view).
-bool barycentric(const Vec3& p0, const Vec3& p1, const Vec3& p2, double x, double y, double& a, double& b) {
+/// Reference coordinates (a, b) of (x, y) in the plan view of the triangle p0 p1 p2: the inverse of its
+/// corner map p0 + a (p1 - p0) + b (p2 - p0) onto the kernels' reference triangle (tri3 and tri6).
+std::array<double, 2> plan_coordinates(const Vec3& p0, const Vec3& p1, const Vec3& p2, double x, double y) {
   const double d = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]);
-  a = ((x - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (y - p0[1])) / d;
-  b = ((p1[0] - p0[0]) * (y - p0[1]) - (x - p0[0]) * (p1[1] - p0[1])) / d;
-  constexpr double eps = 1e-10;
-  return a >= -eps && b >= -eps && a + b <= 1 + eps;
+  return {((x - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (y - p0[1])) / d,
+          ((p1[0] - p0[0]) * (y - p0[1]) - (x - p0[0]) * (p1[1] - p0[1])) / d};
 }
+constexpr double kInsideTol = 1e-10;  // in reference coordinates
 
 }  // namespace
 
@@ -125,11 +128,12 @@ void add_road(GroundMesh& m) {
       bool found = false;
       for (std::size_t f : bucket[bj * cx + bi]) {
         const FaceRef& F = soil[f];
-        double a, b;
-        if (!barycentric(m.nodes[F.nodes[0]], m.nodes[F.nodes[1]], m.nodes[F.nodes[2]], x, y, a, b)) continue;
+        const fem::ElementKernel& k = face_kernel_of(F.n_nodes);
+        const auto xi = plan_coordinates(m.nodes[F.nodes[0]], m.nodes[F.nodes[1]], m.nodes[F.nodes[2]], x, y);
+        if (!k.contains(xi.data(), kInsideTol)) continue;
         TieConstraint t{node, F, F.n_nodes, {}, {}};
         double N[6];
-        face_shape_functions(F.n_nodes, a, b, N);
+        k.shape_values(xi.data(), N);
         for (int q = 0; q < F.n_nodes; ++q) {
           t.soil_node[static_cast<std::size_t>(q)] = F.nodes[static_cast<std::size_t>(q)];
           t.weight[static_cast<std::size_t>(q)] = N[q];

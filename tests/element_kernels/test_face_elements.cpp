@@ -32,6 +32,7 @@ TEST(Faces, Areas) {
     SCOPED_TRACE(k.name);
     EXPECT_EQ(k.dim, 2);
     EXPECT_EQ(k.stiffness, nullptr);
+    EXPECT_EQ(k.jacobian_determinants, nullptr);
     EXPECT_NEAR(k.area(nodes_under(k, flat).data()), flat_area(s), 1e-14);
   }
   // A planar quadrilateral that is not a parallelogram: area = |d1 x d2| / 2 (diagonals).

@@ -1,6 +1,7 @@
 // Shape functions (partition of unity, Kronecker delta at the reference nodes, gradients against central
 // finite differences) and quadrature rules (monomials up to the stated degree against the closed forms
-// a! b! c! / (a + b + c + d)! on simplices and 2/(a + 1) per variable on [-1, 1]; Stroud 1971) for every shape.
+// a! b! c! / (a + b + c + d)! on simplices and 2/(a + 1) per variable on [-1, 1]; Stroud 1971), the reference
+// centroid and the inside test for every shape.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,6 +113,34 @@ TEST(Quadrature, MonomialsUpToTheStatedDegree) {
             ++checked;
           }
       EXPECT_GT(checked, 0);
+    }
+  }
+}
+
+TEST(ReferenceElement, CentroidAndInsideTest) {
+  for (Shape s : kAllShapes) {
+    const ElementKernel& k = element_kernel(s);
+    SCOPED_TRACE(k.name);
+    // The centroid against the mass rule (exact for degree >= 1): sum_q w xi_q / sum_q w.
+    for (int j = 0; j < k.dim; ++j) {
+      double m = 0, w = 0;
+      for (int q = 0; q < k.mass_rule.n_points; ++q) {
+        m += k.mass_rule.w[q] * k.mass_rule.xi[q * k.dim + j];
+        w += k.mass_rule.w[q];
+      }
+      EXPECT_NEAR(k.centre[j], m / w, 1e-15) << "coordinate " << j;
+    }
+    EXPECT_TRUE(k.contains(k.centre, 0.0));
+    for (const auto& p : interior_points(s)) EXPECT_TRUE(k.contains(p.data(), 0.0));
+    // The nodes lie on the boundary: inside, and outside once moved away from the centroid by 1e-6 of the
+    // distance, unless tol allows for it.
+    for (int a = 0; a < k.n_nodes; ++a) {
+      const double* x = k.nodes_xi + a * k.dim;
+      double out[3] = {0, 0, 0};
+      for (int j = 0; j < k.dim; ++j) out[j] = x[j] + 1e-6 * (x[j] - k.centre[j]);
+      EXPECT_TRUE(k.contains(x, 0.0)) << "node " << a;
+      EXPECT_FALSE(k.contains(out, 0.0)) << "node " << a;
+      EXPECT_TRUE(k.contains(out, 1e-5)) << "node " << a;
     }
   }
 }

@@ -2,7 +2,7 @@
 // strain energy of a linear displacement field = V (lambda tr(eps)^2 / 2 + mu eps:eps) on distorted
 // elements), consistent mass (symmetry, total rho V per direction, tet4 closed form rho V (1 + delta_ab)/20,
 // Zienkiewicz-Taylor-Zhu eq. 16.46), volumes against closed forms of distorted and curved elements, row-sum
-// lumped masses, and agreement with the hand-written Eigen loop (loop_kernels.hpp).
+// lumped masses, det J at the mass rule's points, and agreement with the hand-written Eigen loop (loop_kernels.hpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -260,6 +260,33 @@ TEST(Kernels, FaceFunctionsAreNullOnVolumes) {
     EXPECT_EQ(k.dashpot, nullptr);
     EXPECT_EQ(k.area, nullptr);
     EXPECT_NE(k.stiffness, nullptr);
+    EXPECT_NE(k.jacobian_determinants, nullptr);
+  }
+}
+
+TEST(Jacobian, DeterminantsAtTheMassRulePoints) {
+  // det J from the shape gradients (J_ik = sum_a X_ai dN_a/dxi_k) at each point of the mass rule; their
+  // weighted sum is the signed volume; on an affine map every one is det A.
+  for (Shape s : kVolumes) {
+    const ElementKernel& k = element_kernel(s);
+    SCOPED_TRACE(k.name);
+    const auto d = distorted(k);
+    const int nq = k.mass_rule.n_points;
+    std::vector<double> det(static_cast<std::size_t>(nq)), dN(static_cast<std::size_t>(3 * k.n_nodes));
+    k.jacobian_determinants(d.X.data(), det.data());
+    double v = 0;
+    for (int q = 0; q < nq; ++q) {
+      k.shape_gradients(k.mass_rule.xi + 3 * q, dN.data());
+      Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+      for (int a = 0; a < k.n_nodes; ++a)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) J(i, j) += d.X[static_cast<std::size_t>(3 * a + i)] * dN[static_cast<std::size_t>(3 * a + j)];
+      EXPECT_NEAR(det[static_cast<std::size_t>(q)], J.determinant(), 1e-13 * std::abs(J.determinant())) << "point " << q;
+      v += k.mass_rule.w[q] * det[static_cast<std::size_t>(q)];
+    }
+    EXPECT_NEAR(v, k.volume(d.X.data()), 1e-14 * d.volume);
+    k.jacobian_determinants(nodes_under(k, affine).data(), det.data());
+    for (double x : det) EXPECT_NEAR(x, affine_det(), 1e-14);
   }
 }
 

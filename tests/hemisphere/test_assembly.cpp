@@ -299,7 +299,7 @@ TEST(GroundAssemblyWedges, KernelNodeOrderHasPositiveJacobianAndMatchingMidEdges
     std::size_t nodes[15];
     double X[45];
     for (std::size_t e = 0; e < b.size(); ++e) {
-      detail::kernel_nodes(b.type, b.nodes(e), nodes);
+      mesh::kernel_nodes(b.type, b.nodes(e), nodes);
       detail::gather(m, nodes, k.n_nodes, X);
       ASSERT_GT(k.volume(X), 0) << "order " << order << " element " << e;
       if (order == 1) continue;

@@ -1,5 +1,5 @@
 // Independent checks of a GroundMesh (see mesh_checks.hpp): topology by sorting faces, geometry by
-// direct evaluation, solid angles, the linear patch test through the element shape functions.
+// direct evaluation, solid angles, the linear patch test through the generated kernels' shape functions.
 #include "mesh_checks.hpp"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <set>
 
 #include "roadvib/mesh/element.hpp"
+#include "roadvib/mesh/kernels.hpp"
 
 namespace roadvib::mesh::check {
 
@@ -176,20 +177,27 @@ double linear_field_error(const GroundMesh& m) {
     err = std::max(err, std::abs(v - u[t.node]) / scale);
     u[t.node] = v;
   }
-  double N[15], dN[15][3];
-  for (const auto* b : m.blocks())
-    for (std::size_t e = 0; e < b->size(); ++e)
-      for (const auto& q : quadrature(b->type)) {
-        shape_functions(b->type, q.xi, N, dN);
+  for (const auto* b : m.blocks()) {
+    // Shape values at the points of the kernel's mass rule, in the kernel's node order.
+    const fem::ElementKernel& k = kernel_of(b->type);
+    const std::size_t n = static_cast<std::size_t>(k.n_nodes);
+    std::vector<double> N(n * static_cast<std::size_t>(k.mass_rule.n_points));
+    for (int q = 0; q < k.mass_rule.n_points; ++q) k.shape_values(k.mass_rule.xi + 3 * q, N.data() + n * static_cast<std::size_t>(q));
+    std::size_t nodes[kMaxElementNodes];
+    for (std::size_t e = 0; e < b->size(); ++e) {
+      kernel_nodes(b->type, b->nodes(e), nodes);
+      for (std::size_t q = 0; q < static_cast<std::size_t>(k.mass_rule.n_points); ++q) {
         Vec3 x{0, 0, 0};
         double uh = 0;
-        for (int i = 0; i < nodes_per_element(b->type); ++i) {
-          const std::size_t n = b->nodes(e)[i];
-          for (std::size_t k = 0; k < 3; ++k) x[k] += N[i] * m.nodes[n][k];
-          uh += N[i] * u[n];
+        for (std::size_t j = 0; j < n; ++j) {
+          const double Nj = N[n * q + j];
+          for (std::size_t i = 0; i < 3; ++i) x[i] += Nj * m.nodes[nodes[j]][i];
+          uh += Nj * u[nodes[j]];
         }
         err = std::max(err, std::abs(uh - exact(x)) / scale);
       }
+    }
+  }
   return err;
 }
 

@@ -28,7 +28,7 @@ std::size_t elements_outside_their_layer(const GroundMesh& m);
 double fraction_of_edges_within(const GroundMesh& m, const SizedBox& b, double factor, std::size_t& n_edges);
 
 /// Patch test: nodal values of u(x) = a + B x, road-bottom nodes set through the ties only; returns
-/// the largest |u_h - u| / |u|_max over the quadrature points of every element and over the tie nodes.
+/// the largest |u_h - u| / |u|_max over the points of every element's kernel mass rule and over the tie nodes.
 double linear_field_error(const GroundMesh& m);
 
 /// Interior faces on the shell interface whose nodes (corners and mid-edges) are not exactly the nodes

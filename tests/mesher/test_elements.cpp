@@ -1,107 +1,122 @@
-// Element tables: shape functions against their defining properties (Kronecker delta at the nodes,
-// partition of unity, derivatives against central finite differences), quadrature against the exact
-// reference volumes and monomials of the degree it must integrate exactly, outward orientation of the local faces.
+// The mesh's element topology against the generated kernels: node counts, the node-order map onto the
+// kernels' reference elements, outward local faces and mid-edge nodes on that reference, and volumes and
+// Jacobian ratios of VTK-ordered elements (VTK file-format document, "Linear/Quadratic cells").
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <set>
 
 #include "roadvib/mesh/element.hpp"
+#include "roadvib/mesh/kernels.hpp"
+#include "roadvib/mesh/mesh_quality.hpp"
 
 using namespace roadvib::mesh;
 
 namespace {
+
 const ElementType kTypes[] = {ElementType::tet4, ElementType::tet10, ElementType::wedge6, ElementType::wedge15,
                               ElementType::hex8};
-double ref_volume(ElementType t) {
+
+/// Reference coordinates of the element's nodes in the mesh's numbering: mesh node kernel_node(t, a) sits at
+/// the kernel's reference node a.
+std::vector<Vec3> mesh_order_reference(ElementType t) {
+  const auto& k = kernel_of(t);
+  std::vector<Vec3> ref(static_cast<std::size_t>(k.n_nodes));
+  for (int a = 0; a < k.n_nodes; ++a)
+    for (int j = 0; j < 3; ++j) ref[static_cast<std::size_t>(kernel_node(t, a))][static_cast<std::size_t>(j)] = k.nodes_xi[3 * a + j];
+  return ref;
+}
+
+Vec3 midpoint(const Vec3& p, const Vec3& q) { return {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])}; }
+
+/// One element of type t with the VTK node positions of a unit element: tet (0,0,0) (1,0,0) (0,1,0) (0,0,1);
+/// wedge with triangle (0,0,0) (0,1,0) (1,0,0) facing away from its copy at z = 1 (vtkWedge.h); unit cube;
+/// quadratic ones with their mid-edge nodes (local_edges order) at the middle of the edges.
+GroundMesh unit_element(ElementType t) {
+  GroundMesh m;
   switch (t) {
     case ElementType::tet4:
-    case ElementType::tet10: return 1.0 / 6.0;
+    case ElementType::tet10: m.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; break;
     case ElementType::wedge6:
-    case ElementType::wedge15: return 0.5;
-    default: return 1.0;
+    case ElementType::wedge15: m.nodes = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, {0, 1, 1}, {1, 0, 1}}; break;
+    case ElementType::hex8:
+      m.nodes = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+      break;
   }
+  if (t == ElementType::tet10 || t == ElementType::wedge15)
+    for (const auto& ed : local_edges(t))
+      m.nodes.push_back(midpoint(m.nodes[static_cast<std::size_t>(ed[0])], m.nodes[static_cast<std::size_t>(ed[1])]));
+  ElementBlock* blocks[] = {&m.tet4, &m.tet10, &m.wedge6, &m.wedge15, &m.hex8};  // GroundMesh::blocks() order
+  ElementBlock& b = *blocks[static_cast<int>(t)];
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) b.connectivity.push_back(i);
+  b.region.push_back(0);
+  b.part.push_back(Part::interior);
+  return m;
 }
+
 }  // namespace
 
-TEST(MesherElements, KroneckerDeltaAndPartitionOfUnity) {
+TEST(MesherElements, KernelsMatchTheElementTypes) {
   for (ElementType t : kTypes) {
-    const int n = nodes_per_element(t);
-    const auto& ref = reference_nodes(t);
-    ASSERT_EQ(static_cast<int>(ref.size()), n);
-    double N[15], dN[15][3];
-    for (int j = 0; j < n; ++j) {
-      shape_functions(t, ref[static_cast<std::size_t>(j)], N, dN);
-      for (int i = 0; i < n; ++i) EXPECT_NEAR(N[i], i == j ? 1.0 : 0.0, 1e-14) << element_type_name(t) << " " << i << " " << j;
-    }
-    for (const auto& q : quadrature(t)) {
-      shape_functions(t, q.xi, N, dN);
-      double s = 0, ds[3] = {0, 0, 0};
-      for (int i = 0; i < n; ++i) {
-        s += N[i];
-        for (int k = 0; k < 3; ++k) ds[k] += dN[i][k];
-      }
-      EXPECT_NEAR(s, 1.0, 1e-14);
-      for (double d : ds) EXPECT_NEAR(d, 0.0, 1e-13);
-    }
+    const auto& k = kernel_of(t);
+    SCOPED_TRACE(element_type_name(t));
+    EXPECT_EQ(k.n_nodes, nodes_per_element(t));
+    EXPECT_EQ(k.dim, 3);
+    EXPECT_EQ(std::string(k.name), element_type_name(t));
+    std::set<int> image;
+    for (int a = 0; a < k.n_nodes; ++a) image.insert(kernel_node(t, a));
+    EXPECT_EQ(static_cast<int>(image.size()), k.n_nodes);  // a permutation
+    EXPECT_EQ(*image.begin(), 0);
+    EXPECT_EQ(*image.rbegin(), k.n_nodes - 1);
+  }
+  for (int n : {3, 4, 6, 8}) {
+    EXPECT_EQ(face_kernel_of(n).n_nodes, n);
+    EXPECT_EQ(face_kernel_of(n).dim, 2);
   }
 }
 
-TEST(MesherElements, DerivativesMatchFiniteDifferences) {
-  const Vec3 xi{0.21, 0.17, 0.33};
-  const double h = 1e-6;
+TEST(MesherElements, LocalFacesPointOutwardOnTheKernelsReference) {
   for (ElementType t : kTypes) {
-    const int n = nodes_per_element(t);
-    double N[15], dN[15][3], Np[15], Nm[15], d[15][3];
-    shape_functions(t, xi, N, dN);
-    for (int k = 0; k < 3; ++k) {
-      Vec3 a = xi, b = xi;
-      a[static_cast<std::size_t>(k)] += h;
-      b[static_cast<std::size_t>(k)] -= h;
-      shape_functions(t, a, Np, d);
-      shape_functions(t, b, Nm, d);
-      for (int i = 0; i < n; ++i) EXPECT_NEAR(dN[i][k], (Np[i] - Nm[i]) / (2 * h), 1e-8) << element_type_name(t) << " N" << i;
-    }
-  }
-}
-
-TEST(MesherElements, QuadratureIsExact) {
-  for (ElementType t : kTypes) {
-    const bool tet = t == ElementType::tet4 || t == ElementType::tet10;
-    double v = 0, m = 0;
-    for (const auto& q : quadrature(t)) {
-      v += q.weight;
-      // tets: r s t (total degree 3); wedges, hexes: r^2 s t^2 (degree 5 per direction)
-      m += tet ? q.weight * q.xi[0] * q.xi[1] * q.xi[2] : q.weight * q.xi[0] * q.xi[0] * q.xi[1] * q.xi[2] * q.xi[2];
-    }
-    EXPECT_NEAR(v, ref_volume(t), 1e-14) << element_type_name(t);
-    // Exact: tet 1! 1! 1! / 6! = 1/720; wedge (2! 1! / 5!) (1/3); hex (1/3)(1/2)(1/3).
-    const double exact = tet ? 1.0 / 720 : t == ElementType::hex8 ? 1.0 / 18 : (2.0 / 120) / 3;
-    EXPECT_NEAR(m, exact, 1e-15) << element_type_name(t);
-  }
-}
-
-TEST(MesherElements, LocalFacesPointOutward) {
-  for (ElementType t : kTypes) {
-    const auto& ref = reference_nodes(t);
-    Vec3 c{0, 0, 0};
-    const int nc = corner_count(t);
-    for (int i = 0; i < nc; ++i)
-      for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(k)] += ref[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] / nc;
+    SCOPED_TRACE(element_type_name(t));
+    const auto ref = mesh_order_reference(t);
+    const double* c = kernel_of(t).centre;
     for (const auto& f : local_faces(t)) {
       const Vec3 &a = ref[static_cast<std::size_t>(f.node[0])], &b = ref[static_cast<std::size_t>(f.node[1])],
                  &d = ref[static_cast<std::size_t>(f.node[2])];
       const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
       const double nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      const double out = nrm[0] * (a[0] - c[0]) + nrm[1] * (a[1] - c[1]) + nrm[2] * (a[2] - c[2]);
-      EXPECT_GT(out, 0) << element_type_name(t);
-      // Mid-edge face nodes sit at the middle of consecutive corners.
+      EXPECT_GT(nrm[0] * (a[0] - c[0]) + nrm[1] * (a[1] - c[1]) + nrm[2] * (a[2] - c[2]), 0);
+      // The face's mid-edge nodes sit at the middle of consecutive corners (the face kernels' order).
       const int corners = f.n == 6 ? 3 : f.n == 8 ? 4 : f.n;
       for (int k = corners; k < f.n; ++k) {
         const auto& p = ref[static_cast<std::size_t>(f.node[static_cast<std::size_t>(k)])];
-        const auto& p0 = ref[static_cast<std::size_t>(f.node[static_cast<std::size_t>(k - corners)])];
-        const auto& p1 = ref[static_cast<std::size_t>(f.node[static_cast<std::size_t>((k - corners + 1) % corners)])];
-        for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(p[static_cast<std::size_t>(j)], 0.5 * (p0[static_cast<std::size_t>(j)] + p1[static_cast<std::size_t>(j)]));
+        const auto m = midpoint(ref[static_cast<std::size_t>(f.node[static_cast<std::size_t>(k - corners)])],
+                                ref[static_cast<std::size_t>(f.node[static_cast<std::size_t>((k - corners + 1) % corners)])]);
+        for (std::size_t j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(p[j], m[j]);
       }
     }
+  }
+}
+
+TEST(MesherElements, MidEdgeNodesSitOnTheirLocalEdges) {
+  for (ElementType t : {ElementType::tet10, ElementType::wedge15}) {
+    SCOPED_TRACE(element_type_name(t));
+    const auto ref = mesh_order_reference(t);
+    const auto& edges = local_edges(t);
+    ASSERT_EQ(static_cast<int>(edges.size()) + corner_count(t), nodes_per_element(t));
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const auto m = midpoint(ref[static_cast<std::size_t>(edges[k][0])], ref[static_cast<std::size_t>(edges[k][1])]);
+      for (std::size_t j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(ref[static_cast<std::size_t>(corner_count(t)) + k][j], m[j]) << "edge " << k;
+    }
+  }
+}
+
+TEST(MesherElements, VtkOrderedElementsHavePositiveKernelVolumes) {
+  for (ElementType t : kTypes) {
+    SCOPED_TRACE(element_type_name(t));
+    const GroundMesh m = unit_element(t);
+    const ElementBlock& b = *m.blocks()[static_cast<std::size_t>(t)];
+    const double exact = t == ElementType::hex8 ? 1.0 : (t == ElementType::wedge6 || t == ElementType::wedge15) ? 0.5 : 1.0 / 6.0;
+    EXPECT_NEAR(element_volume(m, b, 0), exact, 1e-15);
+    EXPECT_DOUBLE_EQ(element_jacobian_ratio(m, b, 0), 1.0);  // affine
   }
 }

@@ -8,6 +8,8 @@
 // (isotropic B^T D B written per node pair; Hughes, "The Finite Element Method", 2000, section 2.9 and
 // eq. 3.10.14 for the cofactor inverse), M_ab = rho sum_q w |det J_q| N_a N_b. Faces: the area vector
 // a = dx/dxi x dx/deta per point, dA = |a| w, n = a/|a| (Lysmer & Kuhlemeyer 1969 dashpots per unit area).
+// Every element also gets its reference centroid (exact monomial integrals, quadrature.hpp), the inside test
+// of its reference element and, for volumes, det J at the mass rule's points.
 #include "roadvib/codegen/elements/kernel_emit.hpp"
 
 #include <algorithm>
@@ -151,10 +153,12 @@ class Emitter {
     };
     count("shape_values", shape_values(fn));
     count("shape_gradients", shape_gradients(fn));
+    count("contains", contains(fn));
     if (dim_ == 3) {
       count("stiffness", stiffness(fn));
       count("mass", mass(fn));
       if (e_.lumped) count("mass_lumped", mass_lumped(fn));
+      count("jacobian_determinants", jacobian_determinants(fn));
       count("volume", volume(fn));
     } else {
       count("area", area(fn));
@@ -175,6 +179,10 @@ class Emitter {
     for (const auto& p : e_.nodes)
       for (const auto& x : p) nodes.push_back(to_double(x));
     c << table("kNodes", nodes);
+    std::vector<double> centre;
+    const ex measure = integrate_exact(e_.family, 1);
+    for (int j = 0; j < dim_; ++j) centre.push_back(to_double(integrate_exact(e_.family, xi(j)) / measure));
+    c << table("kCentre", centre);
     auto rule_tables = [&](const Rule& r, const std::string& tag) {
       std::vector<double> x, w;
       for (std::size_t q = 0; q < r.points.size(); ++q) {
@@ -193,10 +201,10 @@ class Emitter {
     const bool vol = dim_ == 3;
     auto f = [](bool has, const char* name) { return std::string(has ? name : "nullptr"); };
     c << "constinit const ElementKernel kernel_" << e_.name << "{\n    Shape::" << e_.name << ", \"" << e_.name
-      << "\", " << dim_ << ", " << n_ << ", " << e_.order << ", kNodes,\n    " << rule_ref(stiff_rule_, "Stiffness")
-      << ", " << rule_ref(mass_rule_, "Mass") << ",\n    shape_values, shape_gradients,\n    "
-      << f(vol, "stiffness") << ", " << f(vol, "mass") << ", " << f(vol && e_.lumped, "mass_lumped") << ", "
-      << f(vol, "volume") << ",\n    " << f(!vol, "traction_load") << ", " << f(!vol, "dashpot") << ", "
+      << "\", " << dim_ << ", " << n_ << ", " << e_.order << ", kNodes, kCentre,\n    "
+      << rule_ref(stiff_rule_, "Stiffness") << ", " << rule_ref(mass_rule_, "Mass")
+      << ",\n    shape_values, shape_gradients, contains,\n    " << f(vol, "stiffness") << ", " << f(vol, "mass") << ", "
+      << f(vol && e_.lumped, "mass_lumped") << ", " << f(vol, "jacobian_determinants") << ", " << f(vol, "volume") << ",\n    " << f(!vol, "traction_load") << ", " << f(!vol, "dashpot") << ", "
       << f(!vol && e_.lumped, "dashpot_lumped") << ", " << f(!vol, "area") << "};\n\n"
       << "}  // namespace roadvib::fem::generated\n";
     k.source = c.str();
@@ -232,6 +240,32 @@ class Emitter {
     if (!any) s << "  (void)xi;  // constant gradients\n";
     s << "}\n\n";
     return ops;
+  }
+  // The reference element as inequalities (element_kernel.hpp): simplices xi_k >= 0 and sum xi_k <= 1, the
+  // wedge the triangle's and |zeta| <= 1, quadrilaterals and hexahedra |xi_k| <= 1; each relaxed by tol.
+  long contains(std::ostream& s) {
+    auto x = [](int k) { return "xi[" + str(k) + "]"; };
+    std::vector<std::string> c;
+    long ops = 0;
+    const bool simplex_base = e_.family == Family::triangle || e_.family == Family::tetrahedron || e_.family == Family::wedge;
+    const int simplex_dim = e_.family == Family::wedge ? 2 : dim_;
+    if (simplex_base) {
+      std::string sum;
+      for (int k = 0; k < simplex_dim; ++k) {
+        c.push_back(x(k) + " >= -tol");
+        sum += (k ? " + " : "") + x(k);
+      }
+      c.push_back(sum + " <= 1.0 + tol");
+      ops += 2 * simplex_dim + 1;
+    }
+    for (int k = simplex_base ? simplex_dim : 0; k < dim_; ++k) {
+      c.push_back("std::abs(" + x(k) + ") <= 1.0 + tol");
+      ops += 2;
+    }
+    s << "bool contains(const double* xi, double tol) {\n  return ";
+    for (std::size_t i = 0; i < c.size(); ++i) s << (i ? " &&\n         " : "") << c[i];
+    s << ";\n}\n\n";
+    return ops + static_cast<long>(c.size()) - 1;
   }
   // double J[9] at a point of rule r.
   long jacobian(std::ostream& s, const std::string& ind, const std::vector<ex>& pt) {
@@ -341,13 +375,28 @@ class Emitter {
     s << "  double s[" << nq << "];\n";
     for (std::size_t q = 0; q < nq; ++q) {
       s << "  {  // " << pt_comment(mass_rule_, q) << "\n";
-      ops += jacobian(s, "    ", mass_rule_.points[q]);
-      s << "    double det;\n";
-      ops += block(s, "    ", names_, {{"det", "=", det_of_J()}});
+      ops += point_det(s, q, "det", true);
       s << "    s[" << q << "] = " << w_literal(mass_rule_, q) << (absolute ? " * std::abs(det);\n" : " * det;\n");
       ops += 1;
       s << "  }\n";
     }
+    return ops;
+  }
+  // J and then lhs = det J at mass-rule point q (inside the caller's scope; declare: lhs is a new double).
+  long point_det(std::ostream& s, std::size_t q, const std::string& lhs, bool declare) {
+    long ops = jacobian(s, "    ", mass_rule_.points[q]);
+    if (declare) s << "    double " << lhs << ";\n";
+    return ops + block(s, "    ", names_, {{lhs, "=", det_of_J()}});
+  }
+  long jacobian_determinants(std::ostream& s) {
+    s << "void jacobian_determinants(const double* X, double* det) {\n";
+    long ops = 0;
+    for (std::size_t q = 0; q < mass_rule_.points.size(); ++q) {
+      s << "  {  // " << pt_comment(mass_rule_, q) << "\n";
+      ops += point_det(s, q, "det[" + std::to_string(q) + "]", false);
+      s << "  }\n";
+    }
+    s << "}\n\n";
     return ops;
   }
   ex s_sym(std::size_t q) {

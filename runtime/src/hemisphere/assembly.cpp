@@ -27,7 +27,7 @@ void add_dashpots(double* values, const detail::BlockPattern& pattern, const mes
   std::vector<double> X, Ce;
   std::vector<detail::BlockPattern::Coupling> cs;
   for (const auto& f : faces) {
-    const auto& k = fem::element_kernel(detail::face_shape(f.n_nodes));
+    const auto& k = mesh::face_kernel_of(f.n_nodes);
     const auto& owner = detail::block_of(mesh, f.type);
     const fem::Material& m = *mat[static_cast<std::size_t>(owner.region[f.element])];
     X.resize(static_cast<std::size_t>(3 * f.n_nodes));
@@ -87,7 +87,7 @@ GroundSystem assemble_ground_system(const mesh::GroundMesh& mesh, const RegionMa
   std::vector<detail::BlockPattern::Coupling> cs;
   for (const mesh::ElementBlock* b : mesh.blocks()) {
     if (b->size() == 0) continue;
-    const auto& k = fem::element_kernel(detail::volume_shape(b->type));
+    const auto& k = mesh::kernel_of(b->type);
     const int nn = k.n_nodes;
     X.resize(static_cast<std::size_t>(3 * nn));
     Ke.resize(static_cast<std::size_t>(9 * nn * nn));
@@ -95,7 +95,7 @@ GroundSystem assemble_ground_system(const mesh::GroundMesh& mesh, const RegionMa
     ml.resize(static_cast<std::size_t>(nn));
     nodes.resize(static_cast<std::size_t>(nn));
     for (std::size_t e = 0; e < b->size(); ++e) {
-      detail::kernel_nodes(b->type, b->nodes(e), nodes.data());
+      mesh::kernel_nodes(b->type, b->nodes(e), nodes.data());
       const fem::Material& m = *mat[static_cast<std::size_t>(b->region[e])];
       detail::gather(mesh, nodes.data(), nn, X.data());
       // Signed volume in the kernel's node order: only a tangled or flat element has V <= 0.
@@ -178,7 +178,7 @@ Eigen::VectorXd traction_load(const mesh::GroundMesh& mesh, const DofMap& dofs,
   Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs.n_dofs());
   std::vector<double> X, fe;
   for (const auto& face : faces) {
-    const auto& k = fem::element_kernel(detail::face_shape(face.n_nodes));
+    const auto& k = mesh::face_kernel_of(face.n_nodes);
     X.resize(static_cast<std::size_t>(3 * face.n_nodes));
     fe.resize(X.size());
     detail::gather(mesh, face.nodes.data(), face.n_nodes, X.data());

@@ -1,7 +1,8 @@
 // PointLocator: a uniform grid of cells over the mesh's bounding box, each element listed in every cell its
 // bounding box overlaps (about one element per cell); a query tests the elements of its cell by the inverse
 // isoparametric map x(xi) = sum_a N_a(xi) X_a = p, solved by Newton's method (Zienkiewicz & Taylor, The FEM,
-// vol. 1, section 9.3 on isoparametric maps), then an inside test on the kernels' reference element.
+// vol. 1, section 9.3 on isoparametric maps) from the reference centroid, then the kernel's inside test of
+// its reference element.
 #include <algorithm>
 #include <cmath>
 
@@ -16,32 +17,10 @@ namespace {
 
 constexpr double kInsideTol = 1e-9;
 
-bool inside_reference(fem::Shape s, const std::array<double, 3>& x) {
-  switch (s) {
-    case fem::Shape::tet4:
-    case fem::Shape::tet10:
-      return x[0] >= -kInsideTol && x[1] >= -kInsideTol && x[2] >= -kInsideTol && x[0] + x[1] + x[2] <= 1 + kInsideTol;
-    case fem::Shape::wedge6:
-    case fem::Shape::wedge15:
-      return x[0] >= -kInsideTol && x[1] >= -kInsideTol && x[0] + x[1] <= 1 + kInsideTol && std::abs(x[2]) <= 1 + kInsideTol;
-    default: return std::abs(x[0]) <= 1 + kInsideTol && std::abs(x[1]) <= 1 + kInsideTol && std::abs(x[2]) <= 1 + kInsideTol;
-  }
-}
-
-std::array<double, 3> reference_centre(fem::Shape s) {
-  switch (s) {
-    case fem::Shape::tet4:
-    case fem::Shape::tet10: return {0.25, 0.25, 0.25};
-    case fem::Shape::wedge6:
-    case fem::Shape::wedge15: return {1.0 / 3.0, 1.0 / 3.0, 0.0};
-    default: return {0.0, 0.0, 0.0};
-  }
-}
-
 /// Newton on x(xi) = p; returns false when it does not converge (a point far outside a distorted element).
 bool inverse_map(const fem::ElementKernel& k, const double* X, const mesh::Vec3& p, std::array<double, 3>& xi) {
   double N[20], dN[60];
-  xi = reference_centre(k.shape);
+  for (int j = 0; j < 3; ++j) xi[static_cast<std::size_t>(j)] = k.centre[j];
   for (int it = 0; it < 30; ++it) {
     k.shape_values(xi.data(), N);
     k.shape_gradients(xi.data(), dN);
@@ -126,10 +105,10 @@ std::optional<PointLocation> PointLocator::locate(const mesh::Vec3& p) const {
   double X[60];
   for (std::size_t q = start_[cell]; q < start_[cell + 1]; ++q) {
     const mesh::ElementBlock& b = *blocks[items_[q].block];
-    const auto& k = fem::element_kernel(detail::volume_shape(b.type));
+    const auto& k = mesh::kernel_of(b.type);
     detail::gather(mesh_, b.nodes(items_[q].element), k.n_nodes, X);
     PointLocation loc{b.type, items_[q].element, {}};
-    if (inverse_map(k, X, p, loc.xi) && inside_reference(k.shape, loc.xi)) return loc;
+    if (inverse_map(k, X, p, loc.xi) && k.contains(loc.xi.data(), kInsideTol)) return loc;
   }
   return std::nullopt;
 }

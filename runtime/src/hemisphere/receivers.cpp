@@ -37,7 +37,7 @@ std::vector<Receiver> locate_receivers(const mesh::GroundMesh& mesh, const DofMa
       throw InputError("receiver " + s.name, fmt::format("the point ({:g}, {:g}, {:g}) m lies outside the model",
                                                          s.position_m[0], s.position_m[1], s.position_m[2]));
     Receiver r{s.name, s.position_m, *loc, {}};
-    const auto& k = fem::element_kernel(detail::volume_shape(loc->type));
+    const auto& k = mesh::kernel_of(loc->type);
     k.shape_values(loc->xi.data(), N);
     const std::size_t* nodes = detail::block_of(mesh, loc->type).nodes(loc->element);
     std::map<std::size_t, double> w;

@@ -10,14 +10,16 @@
 
 namespace roadvib::mesh {
 
-/// Volume of element e of block b by Gauss quadrature of det J (exact for the straight-sided ones).
+/// Signed volume of element e of block b: the generated kernel's sum_q w_q det J_q over its mass rule
+/// (exact for these elements, curved ones too: det J is a polynomial within that rule's degree).
 double element_volume(const GroundMesh& m, const ElementBlock& b, std::size_t e);
 
 /// Minimum dihedral angle [deg]: a tet's six dihedral angles; for wedges and hexes, the dihedral
 /// angles of the corner tetrahedra along their corner edges (an angle-based quality measure).
 double element_min_dihedral_deg(const GroundMesh& m, const ElementBlock& b, std::size_t e);
 
-/// Smallest det J over the quadrature points divided by the largest |det J| (1 = affine; <= 0 inverted).
+/// Smallest det J over the points of the kernel's mass rule divided by the largest |det J|
+/// (1 = affine; <= 0 inverted).
 double element_jacobian_ratio(const GroundMesh& m, const ElementBlock& b, std::size_t e);
 
 struct MeshStats {

@@ -37,12 +37,17 @@ struct ElementKernel {
   int n_nodes;
   int order;                ///< polynomial order p of the shape functions (1 or 2)
   const double* nodes_xi;   ///< reference nodes, n_nodes x dim
+  const double* centre;     ///< centroid of the reference element, dim values
   /// Rules exact on affine (straight-sided, flat) elements: stiffness for dN_a dN_b, mass for N_a N_b.
   /// Curved elements are integrated by the same rules (not exact there). Faces use mass_rule only.
   QuadratureRule stiffness_rule, mass_rule;
 
   void (*shape_values)(const double* xi, double* N);      ///< N[a]
   void (*shape_gradients)(const double* xi, double* dN);  ///< dN[a * dim + k] = dN_a / dxi_k
+  /// Whether xi lies in the reference element with each of its bounding inequalities relaxed by tol:
+  /// simplices xi_k >= -tol and sum_k xi_k <= 1 + tol; wedges the triangle's and |zeta| <= 1 + tol;
+  /// quadrilaterals and hexahedra |xi_k| <= 1 + tol.
+  bool (*contains)(const double* xi, double tol);
 
   // Volume elements (null for faces).
   /// Isotropic linear elastic stiffness K = sum_q w |det J| B^T D B (Lame lambda, mu in Pa), 3n x 3n.
@@ -52,7 +57,9 @@ struct ElementKernel {
   /// Row-sum lumped mass per node (the same for x, y, z), ml[n_nodes]; null where row-sum lumping is
   /// not positive: tet10 (vertex masses -rho V/20), wedge15.
   void (*mass_lumped)(const double* X, double rho_kg_m3, double* ml);
-  /// Signed volume sum_q w det J (negative for an inverted element) [m^3].
+  /// det J at each point of mass_rule, det[mass_rule.n_points] (signed; volume = sum_q w_q det[q]).
+  void (*jacobian_determinants)(const double* X, double* det);
+  /// Signed volume sum_q w det J over mass_rule (negative for an inverted element) [m^3].
   double (*volume)(const double* X);
 
   // Face elements (null for volumes). The normal is dx/dxi x dx/deta (outward for corners counter-clockwise
