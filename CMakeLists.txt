@@ -21,6 +21,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RoadvibWarnings)
 include(RoadvibModels)
 include(RoadvibElementKernels)
+include(RoadvibPrograms)
 
 if(ROADVIB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

@@ -1,13 +1,5 @@
-# Benchmark executables: they print wall time, rates and memory; never run by CTest.
-# roadvib_add_bench(NAME SOURCES a.cpp LIBS lib1 ...)
-function(roadvib_add_bench name)
-  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${A_SOURCES})
-  target_link_libraries(${name} PRIVATE ${A_LIBS})
-  target_compile_definitions(${name} PRIVATE ROADVIB_SHARED_DIR="${ROADVIB_SHARED_DIR}")
-  roadvib_warnings(${name})
-endfunction()
-file(GLOB parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-foreach(p ${parts})
-  include(${p})
-endforeach()
+# Benchmark executables: they print wall time, rates and memory; never run by CTest (roadvib_add_bench).
+macro(roadvib_add_bench)
+  roadvib_add_program(${ARGN})
+endmacro()
+roadvib_include_parts()

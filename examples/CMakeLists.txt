@@ -1,13 +1,5 @@
-# Example executables users run; each area lists its own in examples/<area>.cmake.
-# roadvib_add_example(NAME SOURCES a.cpp LIBS lib1 ...)
-function(roadvib_add_example name)
-  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${A_SOURCES})
-  target_link_libraries(${name} PRIVATE ${A_LIBS})
-  target_compile_definitions(${name} PRIVATE ROADVIB_SHARED_DIR="${ROADVIB_SHARED_DIR}")
-  roadvib_warnings(${name})
-endfunction()
-file(GLOB parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-foreach(p ${parts})
-  include(${p})
-endforeach()
+# Example executables users run; each area lists its own in examples/<area>.cmake (roadvib_add_example).
+macro(roadvib_add_example)
+  roadvib_add_program(${ARGN})
+endmacro()
+roadvib_include_parts()

@@ -19,11 +19,8 @@
 
 int main(int argc, char** argv) {
   using namespace roadvib;
-  stages::GroundCase c;
-  Schema schema("ground_response", "ground");
-  stages::ground_schema(schema, c);
-  return stage_main("ground_response",
-                    "ground_response: the tyre forces of the vehicle step as moving pressures on a layered road over "
-                    "layered\nsoil (spectral elements, explicit); writes the free-field response at receivers every metre.",
-                    argc, argv, schema, {}, [&] { return stages::run_ground_stage(c), 0; });
+  return stage_program<stages::GroundCase>("ground_response", "ground",
+      "ground_response: the tyre forces of the vehicle step as moving pressures on a layered road over "
+      "layered\nsoil (spectral elements, explicit); writes the free-field response at receivers every metre.",
+      argc, argv, stages::ground_schema, stages::run_ground_stage);
 }

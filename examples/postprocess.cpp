@@ -11,12 +11,9 @@
 
 int main(int argc, char** argv) {
   using namespace roadvib;
-  stages::PostCase c;
-  Schema schema("postprocess", "post");
-  stages::post_schema(schema, c);
-  return stage_main("postprocess",
-                    "roadvib postprocess: receiver histories (the ground step's receivers.csv) -> high-passed velocities,\n"
-                    "PPV per component and vector sum with the dominant frequency, DIN 4150-2 KB_Fmax, amplitude spectra,\n"
-                    "one-third-octave levels (re 1e-9 m/s) and plots with DIN 4150-3 guideline values beside the free-field PPV.",
-                    argc, argv, schema, {}, [&] { return stages::run_post_stage(c), 0; });
+  return stage_program<stages::PostCase>("postprocess", "post",
+      "roadvib postprocess: receiver histories (the ground step's receivers.csv) -> high-passed velocities,\n"
+      "PPV per component and vector sum with the dominant frequency, DIN 4150-2 KB_Fmax, amplitude spectra,\n"
+      "one-third-octave levels (re 1e-9 m/s) and plots with DIN 4150-3 guideline values beside the free-field PPV.",
+      argc, argv, stages::post_schema, stages::run_post_stage);
 }

@@ -234,31 +234,48 @@ std::vector<std::string> split_list(const std::string& t) {
 
 }  // namespace
 
-void Schema::add(const std::string& key, std::vector<double>& value, const std::string& help, const std::string& case_id) {
+namespace {
+
+// The element conversions of the list keys: text element -> T (command line), TOML element -> T.
+double list_item(const std::string& t, const std::string& item, double*) { return parse_number(t, item); }
+std::string list_item(const std::string& t, const std::string&, std::string*) { return t; }
+std::optional<double> toml_item(const toml::node& n, double*) {
+  auto x = n.value<double>();
+  return x && std::isfinite(*x) ? x : std::nullopt;
+}
+std::optional<std::string> toml_item(const toml::node& n, std::string*) { return n.value_exact<std::string>(); }
+std::string text_item(double v) { return exact(v); }
+std::string text_item(const std::string& v) { return v; }
+
+}  // namespace
+
+template <class T>
+void Schema::add_list(const std::string& key, std::vector<T>& value, const std::string& help, const std::string& case_id,
+                      const std::string& what) {
   auto e = std::make_unique<Entry>();
   e->set_text = [&value](const std::string& t, const std::string& item) {
-    std::vector<double> v;
+    std::vector<T> v;
     const auto parts = split_list(t);
-    for (std::size_t i = 0; i < parts.size(); ++i) v.push_back(parse_number(parts[i], fmt::format("{}[{}]", item, i)));
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      v.push_back(list_item(parts[i], fmt::format("{}[{}]", item, i), static_cast<T*>(nullptr)));
     value = v;
   };
-  e->set = [setter = e->set_text](const Value& v, const std::string& item) {
+  e->set = [setter = e->set_text, what](const Value& v, const std::string& item) {
     if (auto* s = std::get_if<std::string>(&v)) return setter(*s, item);
-    throw InputError(item, "expected a list of numbers");
+    throw InputError(item, "expected " + what);
   };
   e->get = [&value] {
     std::string t;
-    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? "," : "") + exact(value[i]);
+    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? "," : "") + text_item(value[i]);
     return std::optional<Value>(t);
   };
-  e->read_node = [&value](const toml::node& n, const std::string& item, const std::string& file) {
+  e->read_node = [&value, what](const toml::node& n, const std::string& item, const std::string& file) {
     const auto* a = n.as_array();
-    if (!a) throw InputError(item, "expected an array of numbers", file, node_line(n));
-    std::vector<double> v;
+    if (!a) throw InputError(item, "expected " + what, file, node_line(n));
+    std::vector<T> v;
     for (std::size_t i = 0; i < a->size(); ++i) {
-      auto x = (*a)[i].value<double>();
-      if (!x || !std::isfinite(*x))
-        throw InputError(fmt::format("{}[{}]", item, i), "expected a finite number", file, node_line((*a)[i]));
+      auto x = toml_item((*a)[i], static_cast<T*>(nullptr));
+      if (!x) throw InputError(fmt::format("{}[{}]", item, i), "expected " + what, file, node_line((*a)[i]));
       v.push_back(*x);
     }
     value = v;
@@ -271,36 +288,13 @@ void Schema::add(const std::string& key, std::vector<double>& value, const std::
   push({key, case_id, KeyType::text, help, {}, true}, std::move(e));
 }
 
+void Schema::add(const std::string& key, std::vector<double>& value, const std::string& help, const std::string& case_id) {
+  add_list(key, value, help, case_id, "an array of finite numbers");
+}
+
 void Schema::add(const std::string& key, std::vector<std::string>& value, const std::string& help,
                  const std::string& case_id) {
-  auto e = std::make_unique<Entry>();
-  e->set_text = [&value](const std::string& t, const std::string&) { value = split_list(t); };
-  e->set = [setter = e->set_text](const Value& v, const std::string& item) {
-    if (auto* s = std::get_if<std::string>(&v)) return setter(*s, item);
-    throw InputError(item, "expected a list of strings");
-  };
-  e->get = [&value] {
-    std::string t;
-    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? "," : "") + value[i];
-    return std::optional<Value>(t);
-  };
-  e->read_node = [&value](const toml::node& n, const std::string& item, const std::string& file) {
-    const auto* a = n.as_array();
-    if (!a) throw InputError(item, "expected an array of strings", file, node_line(n));
-    std::vector<std::string> v;
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      auto x = (*a)[i].value_exact<std::string>();
-      if (!x) throw InputError(fmt::format("{}[{}]", item, i), "expected a string", file, node_line((*a)[i]));
-      v.push_back(*x);
-    }
-    value = v;
-  };
-  e->toml_text = [&value] {
-    std::string t = "[";
-    for (std::size_t i = 0; i < value.size(); ++i) t += (i ? ", " : "") + toml_value(value[i]);
-    return t + "]";
-  };
-  push({key, case_id, KeyType::text, help, {}, true}, std::move(e));
+  add_list(key, value, help, case_id, "an array of strings");
 }
 
 void Schema::add_toml(const std::string& key, const std::string& help,

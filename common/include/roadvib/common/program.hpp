@@ -21,6 +21,17 @@ int stage_main(const std::string& name, const std::string& description, int argc
                const std::function<void(CLI::App&)>& extra, const std::function<int()>& run,
                const std::string& case_table = {});
 
+/// A stage program over a typed case: the case bound by `schema_fn` (keys in the whole-run section `section`),
+/// run by `run_fn` after the command line and --case are applied.
+template <class Case>
+int stage_program(const std::string& name, const std::string& section, const std::string& description, int argc,
+                  char** argv, void (*schema_fn)(Schema&, Case&), void (*run_fn)(const Case&)) {
+  Case c;
+  Schema s(name, section);
+  schema_fn(s, c);
+  return stage_main(name, description, argc, argv, s, {}, [&] { return run_fn(c), 0; });
+}
+
 /// Runs `body`, turning its exceptions into the exit-code convention above with "NAME: error: ..." on stderr.
 int guarded(const std::string& name, const std::function<int()>& body);
 

@@ -107,6 +107,9 @@ class Schema {
  private:
   struct Entry;
   void push(KeyInfo info, std::unique_ptr<Entry> e);
+  template <class T>
+  void add_list(const std::string& key, std::vector<T>& value, const std::string& help, const std::string& case_id,
+                const std::string& what);
   Entry& entry(const std::string& key);
   const Entry& entry(const std::string& key) const;
   std::string stage_, section_, case_file_;
