@@ -1,17 +1,12 @@
-// Stable step of explicit central difference (see stable_step.hpp). Lanczos without
-// reorthogonalisation: the extreme Ritz value converges first and loss of orthogonality only adds
-// copies of converged values (Paige 1976; Golub and Van Loan, Matrix Computations, section 10.3).
-// The residual bound |beta_j s_j| of the top Ritz pair brackets an eigenvalue (Parlett, The Symmetric
-// Eigenvalue Problem, theorem 4.5.1); it is added to the Ritz value to err on the safe side.
+// Stable step of explicit central difference (see stable_step.hpp): the Lanczos products for a lumped
+// and a consistent mass (fem/largest_eigenvalue.hpp runs the iteration), the Gershgorin bound, the limits.
 #include "roadvib/fem/stable_step.hpp"
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -27,24 +22,6 @@ void check_sizes(const SparseMatrix& A, const Eigen::VectorXd& m) {
   for (Eigen::Index i = 0; i < m.size(); ++i)
     if (!(m[i] > 0)) throw InputError("mass_kg", fmt::format("lumped mass of DOF {} must be > 0, got {:g}", i, m[i]));
 }
-/// The top Ritz pair of the k x k Lanczos tridiagonal (alpha, beta): e gets the Ritz value, the bound
-/// theta + |b s_k| (capped), the iteration count; true when converged (or on breakdown).
-bool ritz_check(const std::vector<double>& alpha, const std::vector<double>& beta, double b, bool breakdown, double cap,
-                const SpectralOptions& opt, SpectralEstimate& e) {
-  const auto k = static_cast<Eigen::Index>(alpha.size());
-  const Eigen::VectorXd diag = Eigen::Map<const Eigen::VectorXd>(alpha.data(), k);
-  const Eigen::VectorXd sub = Eigen::Map<const Eigen::VectorXd>(beta.data(), k - 1);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
-  es.computeFromTridiagonal(diag, sub, Eigen::ComputeEigenvectors);
-  const double theta = es.eigenvalues()[k - 1];
-  const double resid = breakdown ? 0.0 : std::abs(b * es.eigenvectors()(k - 1, k - 1));
-  e.ritz_value = theta;
-  e.lambda_max = std::min(theta + resid, cap);
-  e.iterations = static_cast<int>(k);
-  e.converged = breakdown || resid <= opt.rel_tol * theta;
-  return e.converged;
-}
-
 }  // namespace
 
 double gershgorin_bound_mass_scaled(const SparseMatrix& A, const Eigen::VectorXd& mass_kg) {
@@ -58,37 +35,24 @@ double gershgorin_bound_mass_scaled(const SparseMatrix& A, const Eigen::VectorXd
 
 SpectralEstimate lambda_max_mass_scaled(const SparseMatrix& A, const Eigen::VectorXd& mass_kg,
                                         const SpectralOptions& opt) {
-  SpectralEstimate e;
-  e.gershgorin_bound = gershgorin_bound_mass_scaled(A, mass_kg);
+  const double bound = gershgorin_bound_mass_scaled(A, mass_kg);
   const Eigen::Index n = A.rows();
-  if (n == 0 || A.nonZeros() == 0 || e.gershgorin_bound == 0) {
+  if (n == 0 || A.nonZeros() == 0 || bound == 0) {
+    SpectralEstimate e;
+    e.gershgorin_bound = bound;
     e.converged = true;
     return e;
   }
   const Eigen::VectorXd s = mass_kg.cwiseSqrt().cwiseInverse();
-  std::mt19937_64 rng(12345);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  Eigen::VectorXd q(n), q_prev = Eigen::VectorXd::Zero(n), w(n);
-  for (Eigen::Index i = 0; i < n; ++i) q[i] = U(rng);
-  q.normalize();
-  std::vector<double> alpha, beta;
-  double beta_prev = 0;
-  const int m_max = static_cast<int>(std::min<Eigen::Index>(opt.max_iterations, n));
-  for (int j = 0; j < m_max; ++j) {
+  const auto product = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& q_prev, double beta_prev, Eigen::VectorXd& w) {
     w.noalias() = A * q.cwiseProduct(s);  // S q with S = M^-1/2 A M^-1/2
     w = w.cwiseProduct(s) - beta_prev * q_prev;
-    const double a = w.dot(q);
-    w -= a * q;
-    const double b = w.norm();
-    alpha.push_back(a);
-    beta.push_back(b);
-    const int k = j + 1;
-    const bool breakdown = b <= 1e-13 * e.gershgorin_bound;
-    if ((k % 5 == 0 || breakdown || k == m_max) && ritz_check(alpha, beta, b, breakdown, e.gershgorin_bound, opt, e)) break;
-    q_prev = q;
-    q = w / b;
-    beta_prev = b;
-  }
+    return w.dot(q);
+  };
+  const auto start = start_vector(static_cast<std::size_t>(n), 12345);
+  SpectralEstimate e = lanczos_largest(Eigen::Map<const Eigen::VectorXd>(start.data(), n), product,
+                                       [](const Eigen::VectorXd& v) { return v.norm(); }, bound, bound, opt);
+  e.gershgorin_bound = bound;
   return e;
 }
 
@@ -96,44 +60,31 @@ SpectralEstimate lambda_max_generalized(const SparseMatrix& A, ConsistentMassSol
   const SparseMatrix& M = mass.matrix();
   if (A.rows() != A.cols() || A.rows() != M.rows())
     throw std::invalid_argument("stable step: matrix and mass matrix sizes differ");
-  SpectralEstimate e;
   const Eigen::Index n = A.rows();
   if (n == 0 || A.nonZeros() == 0) {
+    SpectralEstimate e;
     e.converged = true;
     return e;
   }
-  std::mt19937_64 rng(12345);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  Eigen::VectorXd q(n), q_prev = Eigen::VectorXd::Zero(n), w = Eigen::VectorXd::Zero(n), Aq(n), Mw(n);
-  for (Eigen::Index i = 0; i < n; ++i) q[i] = U(rng);
-  mass.apply(q, Mw);
-  q /= std::sqrt(q.dot(Mw));  // M-normalised
-  std::vector<double> alpha, beta;
-  double beta_prev = 0, a_max = 0;
-  const int m_max = static_cast<int>(std::min<Eigen::Index>(opt.max_iterations, n));
-  for (int j = 0; j < m_max; ++j) {
+  Eigen::VectorXd Aq(n), Mv(n);
+  // Lanczos on M^-1 A in the M inner product: alpha = q' A q = <M^-1 A q, q>_M.
+  const auto product = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& q_prev, double beta_prev, Eigen::VectorXd& w) {
     Aq.noalias() = A * q;
     w.setZero();
     mass.solve(Aq, w);  // w = M^-1 A q
     w -= beta_prev * q_prev;
-    const double a = Aq.dot(q);  // q' A q = <M^-1 A q, q>_M
-    w -= a * q;
-    mass.apply(w, Mw);
-    const double b = std::sqrt(std::max(0.0, w.dot(Mw)));
-    alpha.push_back(a);
-    beta.push_back(b);
-    const int k = j + 1;
-    a_max = std::max(a_max, std::abs(a));
-    const bool breakdown = b <= 1e-13 * a_max;
-    if ((k % 5 == 0 || breakdown || k == m_max) &&
-        ritz_check(alpha, beta, b, breakdown, std::numeric_limits<double>::infinity(), opt, e))
-      break;
-    q_prev = q;
-    q = w / b;
-    beta_prev = b;
-  }
+    return Aq.dot(q);
+  };
+  const auto m_norm = [&](const Eigen::VectorXd& v) {
+    mass.apply(v, Mv);
+    return std::sqrt(std::max(0.0, v.dot(Mv)));
+  };
+  const auto start = start_vector(static_cast<std::size_t>(n), 12345);
+  const SpectralEstimate e = lanczos_largest(Eigen::Map<const Eigen::VectorXd>(start.data(), n), product, m_norm,
+                                             std::numeric_limits<double>::infinity(), 0.0, opt);
   if (!e.converged)
-    throw SolverError(fmt::format("stable step: Lanczos with the consistent mass did not converge in {} steps", m_max));
+    throw SolverError(fmt::format("stable step: Lanczos with the consistent mass did not converge in {} steps",
+                                  std::min<Eigen::Index>(opt.max_iterations, n)));
   return e;
 }
 

@@ -4,52 +4,31 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <random>
 #include <stdexcept>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/fem/largest_eigenvalue.hpp"
 
 namespace roadvib::sem {
 
 namespace {
 
-/// Power iteration on the symmetric S = M^-1/2 K M^-1/2 (same spectrum as M^-1 K) with `minus_k(z, y)`
-/// doing y -= K z; returns the last Rayleigh quotient.
-/// A reproducible random start vector, zero on the constrained DOFs.
-std::vector<double> random_start(const ElasticBox& box, unsigned seed) {
-  const auto& fixed = box.constrained();
-  std::vector<double> x(box.n_dofs());
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uni(-1, 1);
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = fixed[i] ? 0 : uni(rng);
-  return x;
-}
-
+/// omega_max^2 of M^-1 K: power iteration (fem/largest_eigenvalue.hpp) on the symmetric
+/// S = M^-1/2 K M^-1/2 (same spectrum) with `minus_k(z, y)` doing y -= K z, from a start vector that is zero
+/// on the constrained DOFs.
 template <class Product>
 double power_iteration(const ElasticBox& box, int iterations, Product&& minus_k) {
   const std::size_t n = box.n_dofs();
   const auto& m = box.node_mass_kg();
   const auto& fixed = box.constrained();
-  std::vector<double> x = random_start(box, 12345), y(n), z(n);
-  double lambda = 0;
-  for (int it = 0; it < iterations; ++it) {
-    double nx = 0;
-    for (double v : x) nx += v * v;
-    nx = std::sqrt(nx);
-    if (nx == 0) return 0;
-    for (std::size_t i = 0; i < n; ++i) x[i] /= nx;
+  std::vector<double> z(n);
+  const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = S x
     for (std::size_t i = 0; i < n; ++i) z[i] = fixed[i] ? 0.0 : x[i] / std::sqrt(m[i / 3]);
     std::fill(y.begin(), y.end(), 0.0);
     minus_k(z.data(), y.data());
-    double rq = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
-      rq += y[i] * x[i];
-    }
-    lambda = rq;
-    std::swap(x, y);
-  }
-  return lambda;
+    for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
+  };
+  return fem::power_iteration_largest(fem::start_vector(n, 12345, &fixed), iterations, product);
 }
 
 }  // namespace
@@ -75,6 +54,8 @@ double stable_step_s(const ElasticBox& box, double lambda_max, double tau) {
   if (beta == 0) return 2 / w;
   const double wd = all_damped ? w : std::sqrt(1.05 * max_eigenvalue(box, 60, true));
   if (tau > 0) return std::min(2 / w, 2 / (wd * std::sqrt(1 + beta / tau)));  // band-limited damping (header)
+  // The lagged limit of fem::lagged_damping_limit_s in the form 2 / w (sqrt(1 + xi^2) - xi): the same value
+  // but for rounding, and the box's steps (and its results to the last digit) are those of this form.
   const double xi = beta * wd / 2;
   return std::min(2 / w, 2 / wd * (std::sqrt(1 + xi * xi) - xi));
 }
@@ -250,28 +231,17 @@ double ExplicitStepper::lts_operator_eigenvalue(int iterations) {
   const std::size_t n = box_.n_dofs();
   const auto& m = box_.node_mass_kg();
   const auto& fixed = box_.constrained();
-  std::vector<double> x = random_start(box_, 54321), r(n);
-  double lambda = 0;
-  for (int it = 0; it < iterations; ++it) {
-    double nx = 0;
-    for (std::size_t i = 0; i < n; ++i) nx += m[i / 3] * x[i] * x[i];
-    nx = std::sqrt(nx);
-    if (nx == 0) return 0;
-    for (std::size_t i = 0; i < n; ++i) x[i] /= nx;
+  std::vector<double> r(n), weights(n);
+  for (std::size_t i = 0; i < n; ++i) weights[i] = m[i / 3];
+  const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = A_p x
     for (std::size_t i = 0; i < n; ++i) uc_[i] = x[i];
     for (std::size_t i : fine_dofs_) uc_[i] = 0;
     std::fill(r.begin(), r.end(), 0.0);
     box_.subtract_internal_force(uc_.data(), nullptr, r.data());
     fine_substeps(x.data(), r);  // r = M a = -M A_p x
-    double rq = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double ax = fixed[i] ? 0.0 : -r[i] / m[i / 3];
-      rq += m[i / 3] * ax * x[i];
-      x[i] = ax;
-    }
-    lambda = rq;
-  }
-  return lambda;
+    for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -r[i] / m[i / 3];
+  };
+  return fem::power_iteration_largest(fem::start_vector(n, 54321, &fixed), iterations, product, weights);
 }
 
 void ExplicitStepper::update(std::size_t n) {

@@ -1,5 +1,6 @@
 // Stable step of explicit central difference with a diagonal (lumped) mass: the largest eigenvalue
-// of M^-1 K by Lanczos (estimate plus residual bound, capped by a Gershgorin bound), and the limits
+// of M^-1 K by Lanczos (fem/largest_eigenvalue.hpp: estimate plus residual bound, capped by a Gershgorin
+// bound), and the limits
 //   undamped:               dt <= 2 / omega_max                               (Belytschko, Liu, Moran,
 //   damping velocity lagged: dt <= 2 / omega_max (sqrt(1 + xi^2) - xi)        Nonlinear Finite Elements,
 //                                 xi = lambda_max(M^-1 C) / (2 omega_max)      section 6.2; methods.md s.4)
@@ -9,23 +10,10 @@
 
 #include <Eigen/Core>
 
+#include "roadvib/fem/largest_eigenvalue.hpp"
 #include "roadvib/fem/linear_solver.hpp"
 
 namespace roadvib::fem {
-
-struct SpectralOptions {
-  int max_iterations = 400;  // Lanczos steps (three vectors kept, no reorthogonalisation)
-  double rel_tol = 1e-4;     // stop when the Ritz residual bound is below rel_tol * lambda (the estimate
-                             // Ritz + residual then lies within rel_tol above an eigenvalue)
-};
-
-struct SpectralEstimate {
-  double lambda_max = 0;        // upper-side estimate: top Ritz value + its residual bound, <= gershgorin
-  double ritz_value = 0;        // top Ritz value (a lower bound of the true lambda_max)
-  double gershgorin_bound = 0;  // guaranteed upper bound
-  int iterations = 0;
-  bool converged = false;
-};
 
 /// Largest eigenvalue of M^-1 A (A symmetric positive semi-definite, M = diag(mass_kg) > 0), by
 /// Lanczos on M^-1/2 A M^-1/2 from a fixed pseudo-random start (deterministic).

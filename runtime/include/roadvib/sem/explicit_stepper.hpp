@@ -5,7 +5,8 @@
 //   u_{n+1}   = u_n + dt v_{n+1/2}
 // Stability (Belytschko, Liu and Moran, Nonlinear Finite Elements, 2000, section 6.2):
 //   dt <= 2 / omega_max (sqrt(1 + xi^2) - xi), xi = beta omega / 2,
-// omega_max^2 the largest eigenvalue of M^-1 K, estimated by power iteration (and raised 5 % for safety).
+// omega_max^2 the largest eigenvalue of M^-1 K, estimated by power iteration (fem/largest_eigenvalue.hpp: an
+// estimate from below, raised 5 % for safety).
 // Where only some regions are damped (soil, not the road) the damped bound uses the largest eigenvalue of
 // the damped elements alone with their largest beta, and the undamped bound 2 / omega_max all elements:
 // a stiff undamped asphalt does not combine with the soil's beta.
