@@ -1,12 +1,11 @@
 // build_ground_mesh: validate the inputs, mesh the interior with CGAL, snap, classify its boundary,
 // (order 2: tet10), extrude the shell, lay the road and its ties, find the requested nodes.
-#include <chrono>
 #include <cstdio>
-#include <sys/resource.h>
 
 #include <fmt/format.h>
 
 #include "parts.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/mesh/ground_mesh.hpp"
 
 namespace roadvib::mesh {
@@ -17,17 +16,9 @@ std::size_t GroundMesh::n_elements() const {
   return n;
 }
 
-namespace {
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: ru_maxrss in KiB
-}
-}  // namespace
-
 GroundMesh build_ground_mesh(const GroundMeshSpec& spec, bool verbose) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const Stopwatch clock;
+  auto elapsed = [&] { return clock.seconds(); };
   auto stage = [&](const std::string& what) {
     if (verbose) std::fprintf(stderr, "mesh_ground: %7.1f s  %s\n", elapsed(), what.c_str());
   };
@@ -72,7 +63,7 @@ GroundMesh build_ground_mesh(const GroundMeshSpec& spec, bool verbose) {
   }
   detail::add_requested_nodes(m);
   m.seconds = elapsed();
-  m.peak_memory_mb = peak_rss_mb();
+  m.peak_memory_mb = roadvib::peak_rss_mb();
   stage(fmt::format("done: {} nodes, {} elements", m.nodes.size(), m.n_elements()));
   return m;
 }
