@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "lamb_error.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -70,7 +71,7 @@ int run_one(const std::string& spec) {
     t = r.recorder.t_s();
     for (std::size_t k = 0; k < receivers.size(); ++k) vz.push_back(r.recorder.series(k, 5)), vr.push_back(r.recorder.series(k, 4));
     t0 = r.input.t0_s, dt = r.dt_s, per_step = r.stepping_s / double(r.n_steps), dofs = r.n_dofs;
-    factor_nnz = r.factor_nonzeros, rss = sem::peak_rss_mb();
+    factor_nnz = r.factor_nonzeros, rss = peak_rss_mb();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   std::vector<lamb::ReceiverTrace> traces;

@@ -3,6 +3,9 @@
 #   roadvib_tyre    tyre-road contact models over a profile
 #   roadvib_vehicle integration of generated multibody models with force elements
 #   roadvib_fem     the ground step's finite element core (materials, CHOLMOD, time stepping)
+#   roadvib_ground  what the two ground routes share: layers and their option text, the Ricker source,
+#                   receivers and receivers.csv, the resolution report
+#   roadvib_sem, roadvib_hemisphere  the two ground routes (spectral-element box; tetrahedra of the mesher)
 function(roadvib_runtime_layer name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   if(NOT srcs)  # a layer without sources yet is header-only
@@ -28,12 +31,14 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 roadvib_runtime_layer(roadvib_fem fem ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 target_include_directories(roadvib_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+roadvib_runtime_layer(roadvib_ground ground roadvib_fem)
 # Ground step on a box of spectral elements (explicit, matrix-free; no mesher needed), threads by OpenMP.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-roadvib_runtime_layer(roadvib_sem sem roadvib_fem OpenMP::OpenMP_CXX)
+roadvib_runtime_layer(roadvib_sem sem roadvib_fem roadvib_ground OpenMP::OpenMP_CXX)
 # Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode (issue 4).
 if(ROADVIB_BUILD_MESHER)
-  roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_element_kernels roadvib_mesher)
+  roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_ground roadvib_element_kernels
+                        roadvib_mesher)
 endif()
 # Post-processing of receiver histories (issue 6, item 3): filters, PPV, spectra (FFTW), DIN 4150 values.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -22,78 +22,19 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/options.hpp"
 #include "roadvib/common/output_dir.hpp"
+#include "roadvib/ground/layer_text.hpp"
+#include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/contact_forces.hpp"
 #include "roadvib/sem/ground_run.hpp"
 
 namespace {
 
 using namespace roadvib;
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string part; std::getline(ss, part, sep);)
-    if (!part.empty()) out.push_back(part);
-  return out;
-}
-
-double number(const std::string& text, const std::string& item) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (text.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(item, "not a number: '" + text + "'");
-  }
-}
-
-/// "h,cs,cp,rho,eta;...;inf,cs,cp,rho,eta" -> soil layers (beta = eta / (2 pi f_eta), paper eq. 3).
-std::vector<sem::Layer> parse_soil(const std::string& text, double f_eta) {
-  std::vector<sem::Layer> out;
-  const auto parts = split(text, ';');
-  require(!parts.empty(), "--soil", "at least the half-space");
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string item = fmt::format("--soil layer {}", i + 1);
-    const auto f = split(parts[i], ',');
-    require(f.size() == 5, item, "expected thickness_m,cs_m_s,cp_m_s,rho_kg_m3,loss_factor");
-    const bool last = i + 1 == parts.size();
-    double h = 0;
-    if (last)
-      require(f[0] == "inf", item, "the last layer is the half-space: its thickness must read 'inf'");
-    else
-      h = number(f[0], item), require(h > 0, item, fmt::format("thickness must be positive, got {:g} m", h));
-    const double eta = number(f[4], item + " loss factor");
-    require(eta >= 0, item, "the loss factor must not be negative");
-    const std::string name = last ? "soil_halfspace" : fmt::format("soil_layer_{}", i + 1);
-    out.push_back({h, fem::Material::from_speeds(name, number(f[1], item), number(f[2], item), number(f[3], item),
-                                                 fem::Material::beta_from_loss_factor(eta, f_eta), item)});
-  }
-  return out;
-}
-
-/// "h,E,nu,rho;..." top first -> road layers (undamped: the validation case gives no road damping).
-std::vector<sem::RoadLayer> parse_road(const std::string& text) {
-  std::vector<sem::RoadLayer> out;
-  const char* names[] = {"road_asphalt", "road_base", "road_subbase"};
-  const auto parts = split(text, ';');
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string item = fmt::format("--road layer {}", i + 1);
-    const auto f = split(parts[i], ',');
-    require(f.size() == 4, item, "expected thickness_m,E_Pa,nu,rho_kg_m3");
-    const double h = number(f[0], item);
-    require(h > 0, item, fmt::format("thickness must be positive, got {:g} m", h));
-    out.push_back({h, fem::Material::from_moduli(i < 3 ? names[i] : fmt::format("road_layer_{}", i + 1), number(f[1], item),
-                                                 number(f[2], item), number(f[3], item), 0.0, item)});
-  }
-  return out;
-}
 
 /// The largest damping ratio of the model's regions at f (Material::damping_ratio, paper eq. 2).
 double max_damping_ratio(const sem::ElasticBox& box, double f_hz) {
@@ -188,11 +129,12 @@ int main(int argc, char** argv) {
     // Receivers.
     std::vector<double> dist;
     if (o.receivers.find(':') != std::string::npos) {
-      const auto f = split(o.receivers, ':');
+      const auto f = ground::split(o.receivers, ':', true);
       require(f.size() == 2, "--receivers-m", "a range reads FIRST:LAST (every metre)");
-      for (double d = number(f[0], "--receivers-m"); d <= number(f[1], "--receivers-m") + 1e-9; d += 1) dist.push_back(d);
+      for (double d = ground::number(f[0], "--receivers-m"); d <= ground::number(f[1], "--receivers-m") + 1e-9; d += 1)
+        dist.push_back(d);
     } else {
-      for (const auto& s : split(o.receivers, ',')) dist.push_back(number(s, "--receivers-m"));
+      for (const auto& s : ground::split(o.receivers, ',', true)) dist.push_back(ground::number(s, "--receivers-m"));
     }
     require(!dist.empty(), "--receivers-m", "at least one receiver");
     for (double d : dist) require(d >= 0, "--receivers-m", "distances must not be negative");
@@ -211,8 +153,8 @@ int main(int argc, char** argv) {
           xlo = std::min(xlo, a.x_m[i] + o.x_shift), xhi = std::max(xhi, a.x_m[i] + o.x_shift);
     require(xlo <= xhi, "--forces", fmt::format("{}: no samples between t = {:g} and {:g} s", o.forces, t0, t0 + dur));
     sem::GroundModelSpec ms;
-    ms.soil = parse_soil(o.soil, o.eta_f);
-    ms.road = parse_road(o.road);
+    ms.soil = ground::parse_soil_layers(o.soil, o.eta_f, "--soil");
+    ms.road = ground::parse_road_layers(o.road, "--road");
     ms.road_width_m = o.road_width, ms.road_axis_y_m = o.road_axis;
     ms.x_min_m = std::min(xlo, o.receiver_x) - o.margin, ms.x_max_m = std::max(xhi, o.receiver_x) + o.margin;
     ms.y_min_m = -rmax - o.y_margin;
@@ -253,13 +195,12 @@ int main(int argc, char** argv) {
     gc.steps = sem::plan_ground_steps(model, o.dt, o.lts, fc);
     const double dt = gc.steps.dt_s;
     gc.dt_s = dt;
-    const auto resolution = sem::ground_resolution(model.box, o.fmax, dt, warnings,
-                                                   gc.steps.fine_element.empty() ? nullptr : &gc.steps.fine_element,
-                                                   gc.steps.substeps);
+    const auto report = sem::box_resolution(model.box, o.fmax, o.eta_f, dt,
+                                            gc.steps.fine_element.empty() ? nullptr : &gc.steps.fine_element,
+                                            gc.steps.substeps);
+    const auto resolution = ground::format_resolution(report);
+    warnings = ground::resolution_warnings(report);
     for (const auto& l : resolution) std::printf("%s\n", l.c_str());
-    for (const auto& m : model.box.regions())
-      std::printf("  damping of %-16s beta = %.4g s: damping ratio %.3g at %g Hz, %.3g at f_max\n", m.name.c_str(), m.beta_s,
-                  m.damping_ratio(o.eta_f), o.eta_f, m.damping_ratio(o.fmax));
     if (fc > 0) {
       // Loss tangent and modulus of the band-limited model against Kelvin-Voigt (ExplicitStepper's header):
       // M* = M (1 + i w beta / (1 + i w tau)); damping lower by 1 - 1 / (1 + (w tau)^2 + beta w^2 tau), speed

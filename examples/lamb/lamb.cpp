@@ -17,63 +17,19 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <sstream>
 
 #include "lamb_error.hpp"
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/options.hpp"
 #include "roadvib/common/output_dir.hpp"
+#include "roadvib/ground/layer_text.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
 namespace {
 
 using namespace roadvib;
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string part; std::getline(ss, part, sep);) out.push_back(part);
-  return out;
-}
-
-double number(const std::string& text, const std::string& item) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (text.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(item, "not a number: '" + text + "'");
-  }
-}
-
-/// --layers "h1,cs1,cp1,rho1;...;inf,cs,cp,rho" with optional --beta-s "b1,...".
-std::vector<sem::Layer> parse_layers(const std::string& layers, const std::string& betas) {
-  std::vector<sem::Layer> out;
-  const auto parts = split(layers, ';');
-  const auto b = betas.empty() ? std::vector<std::string>{} : split(betas, ',');
-  require(b.empty() || b.size() == parts.size(), "--beta-s", fmt::format("needs {} values, one per layer", parts.size()));
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const std::string item = fmt::format("--layers layer {}", i + 1);
-    const auto f = split(parts[i], ',');
-    require(f.size() == 4, item, "expected thickness_m,cs_m_s,cp_m_s,rho_kg_m3");
-    const bool last = i + 1 == parts.size();
-    double h = std::numeric_limits<double>::infinity();
-    if (!last) {
-      h = number(f[0], item + " thickness");
-      require(h > 0, item, fmt::format("thickness must be positive, got {:g} m", h));
-    } else {
-      require(f[0] == "inf", item, "the last layer is the half-space: its thickness must read 'inf'");
-    }
-    const double beta = b.empty() ? 0.0 : number(b[i], "--beta-s");
-    require(beta >= 0, "--beta-s", "must not be negative");
-    out.push_back({h, fem::Material::from_speeds(fmt::format("layer_{}", i + 1), number(f[1], item + " cs"),
-                                                 number(f[2], item + " cp"), number(f[3], item + " rho"), beta, item)});
-  }
-  return out;
-}
 
 struct Options {
   double cs = 150, cp = 300, rho = 1900;
@@ -127,16 +83,16 @@ int main(int argc, char** argv) {
     require(!o.out.empty(), "--out", "an output directory is required");
     require(o.mesh == "box" || o.mesh == "hemisphere", "--mesh", "must be box or hemisphere, got '" + o.mesh + "'");
     require(o.symmetry == "quarter" || o.symmetry == "none", "--symmetry", "must be quarter or none");
-    std::vector<sem::Layer> layers;
+    std::vector<ground::Layer> layers;
     const bool homogeneous = o.layers.empty();
     if (homogeneous)
       layers = {{std::numeric_limits<double>::infinity(),
-                 fem::Material::from_speeds("halfspace", o.cs, o.cp, o.rho, o.betas.empty() ? 0.0 : number(o.betas, "--beta-s"),
+                 fem::Material::from_speeds("halfspace", o.cs, o.cp, o.rho, o.betas.empty() ? 0.0 : ground::number(o.betas, "--beta-s"),
                                             "--cs-m-s/--cp-m-s/--rho-kg-m3")}};
     else
-      layers = parse_layers(o.layers, o.betas);
+      layers = ground::parse_speed_layers(o.layers, o.betas, "--layers", "--beta-s");
     std::vector<double> distances;
-    for (const auto& s : split(o.receivers, ',')) distances.push_back(number(s, "--receivers-m"));
+    for (const auto& s : ground::split(o.receivers, ',')) distances.push_back(ground::number(s, "--receivers-m"));
 
     // Validate everything before the output directory is created.
     sem::PointLoadBoxCase bc;

@@ -15,6 +15,7 @@
 #include <cstdio>
 
 #include "roadvib/fem/newmark.hpp"
+#include "roadvib/ground/ricker.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 
 using namespace roadvib;
@@ -45,11 +46,11 @@ EnergyHistory newmark_energy(const SparseMatrix& K, const SparseMatrix& C, const
   EnergyHistory r;
   fem::NewmarkAverageAcceleration nm(K, C, M, c.dt_s);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(K.rows());
-  nm.initialise(zero, zero, ricker(0, c.f0_hz, c.t0_s, c.force_N) * f_unit);
+  nm.initialise(zero, zero, ground::ricker(0, c.f0_hz, c.t0_s, c.force_N) * f_unit);
   const int n_steps = static_cast<int>(std::ceil(t_end_s / c.dt_s));
   for (int n = 1; n <= n_steps; ++n) {
     const double t = n * c.dt_s;
-    nm.step(ricker(t, c.f0_hz, c.t0_s, c.force_N) * f_unit);
+    nm.step(ground::ricker(t, c.f0_hz, c.t0_s, c.force_N) * f_unit);
     r.t_s.push_back(t);
     r.energy_j.push_back(0.5 * nm.v().dot(M * nm.v()) + 0.5 * nm.u().dot(K * nm.u()));
   }

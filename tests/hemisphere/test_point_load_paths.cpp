@@ -109,8 +109,8 @@ TEST(GroundPointLoadExplicit, AsAccurateAsTheImplicitRunOnTheSameMesh) {
   EXPECT_GT(e.res.dt_s, 0);
   EXPECT_LE(e.res.dt_s, e.res.dt_stable_s);
   EXPECT_NE(e.log.find("Courant"), std::string::npos);
-  EXPECT_GT(e.res.resolution.at(0).courant, 0);
-  EXPECT_EQ(i.res.resolution.at(0).courant, 0);
+  EXPECT_GT(e.res.resolution.regions.at(0).courant, 0);
+  EXPECT_EQ(i.res.resolution.regions.at(0).courant, 0);
   for (std::size_t r = 0; r < 2; ++r) {
     const double ee = lamb_error(e.res, r), ei = lamb_error(i.res, r);
     std::printf("receiver %s: vz error explicit %.2f %%, implicit %.2f %%, explicit-implicit %.2f %%\n",
@@ -167,7 +167,7 @@ TEST(GroundPointLoadLayers, IdenticalLayersReproduceTheHomogeneousRun) {
   c.layers = {{1.5, soil()}, {1.5, soil()}, {0, soil()}};
   const Done l = run(c);
   const Done& h = homogeneous_implicit();
-  ASSERT_EQ(l.res.resolution.size(), 3u);  // layer_1, layer_2, halfspace: the layers are in the mesh
+  ASSERT_EQ(l.res.resolution.regions.size(), 3u);  // layer_1, layer_2, halfspace: the layers are in the mesh
   EXPECT_NE(l.res.n_nodes, h.res.n_nodes);
   for (std::size_t r = 0; r < 2; ++r) {
     const double el = lamb_error(l.res, r), eh = lamb_error(h.res, r), d = difference(h.res, l.res, r);

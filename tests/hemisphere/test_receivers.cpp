@@ -52,9 +52,11 @@ TEST_P(GroundReceivers, LinearFieldIsInterpolatedExactly) {
   const auto rec = locate_receivers(m, dofs, specs);
   ASSERT_EQ(rec.size(), specs.size());
   int shell = 0;
+  const PointLocator locator(m);
   for (const auto& r : rec) {
-    if (r.location.type == mesh::ElementType::wedge6 || r.location.type == mesh::ElementType::wedge15) ++shell;
-    const auto v = r.interpolate(u);
+    const auto type = locator.locate(r.position_m)->type;
+    if (type == mesh::ElementType::wedge6 || type == mesh::ElementType::wedge15) ++shell;
+    const auto v = r.interpolate(u.data());
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(v[static_cast<std::size_t>(d)], field(r.position_m, d), 1e-10) << r.name << " " << d;
   }
   EXPECT_GT(shell, 0);  // some points fell into the prism shell
@@ -88,10 +90,10 @@ TEST_P(GroundReceivers, PointOutsideTheModelIsRejected) {
 TEST(GroundReceiversCsv, HeaderOfTheIssue) {
   const auto& m = mesh_of(1);
   const DofMap dofs(m.nodes.size(), m.ties);
-  ReceiverRecorder rec(locate_receivers(m, dofs, {{"r8m", {0, -1, 0}}, {"deep", {1, -1, -2}}}));
+  ground::ReceiverRecorder rec(locate_receivers(m, dofs, {{"r8m", {0, -1, 0}}, {"deep", {1, -1, -2}}}));
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(dofs.n_dofs());
-  rec.record(0.0, z, z, z);
-  rec.record(0.1, z, z, z);
+  rec.record(0.0, z.data(), z.data(), z.data());
+  rec.record(0.1, z.data(), z.data(), z.data());
   const Table t = rec.table();
   const std::vector<std::string> expect{"t_s",         "r8m_ux_m",     "r8m_uy_m",     "r8m_uz_m",    "r8m_vx_m_s",
                                         "r8m_vy_m_s",  "r8m_vz_m_s",   "r8m_ax_m_s2",  "r8m_ay_m_s2", "r8m_az_m_s2",

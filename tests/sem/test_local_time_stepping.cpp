@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/ground/ricker.hpp"
 #include "roadvib/sem/explicit_stepper.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -58,7 +59,7 @@ Trace trace(ExplicitStepper& s, const ElasticBox& box, long n_steps, int every) 
   const double f0 = 20, t0 = 1.5 / f0;
   Trace tr;
   for (long n = 0; n < n_steps; ++n) {
-    s.step({{origin_dof_z(box), -0.25 * ricker_n(s.t(), f0, t0, 1000)}});
+    s.step({{origin_dof_z(box), -0.25 * ground::ricker(s.t(), f0, t0, 1000)}});
     if ((n + 1) % every == 0) tr.t.push_back(s.t()), tr.v.push_back(s.u()[rec]);
   }
   return tr;
@@ -108,7 +109,7 @@ TEST(SemLocalTimeStepping, ClosedUndampedBoxEnergyStaysBounded) {
   std::vector<double> e;
   const double f0 = 20, t0 = 1.5 / f0;
   for (int n = 0; n < 2000; ++n) {
-    s.step({{origin_dof_z(m.box), -0.25 * ricker_n(s.t(), f0, t0, 1000)}});
+    s.step({{origin_dof_z(m.box), -0.25 * ground::ricker(s.t(), f0, t0, 1000)}});
     if (s.t() > 0.15 && n % 20 == 0) e.push_back(s.energy_j());
   }
   ASSERT_GT(e.size(), 50u);

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 
+#include "roadvib/ground/ricker.hpp"
 #include "roadvib/sem/box_receivers.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -37,7 +38,7 @@ Column run_column(double beta, double z1, double z2, double tau = 0, double* dt_
   const double lmax = max_eigenvalue(box);
   ExplicitStepper s(box, 0.9 * stable_step_s(box, 1.05 * lmax, tau), lmax, tau);
   if (dt_out) *dt_out = s.dt();
-  BoxRecorder rec({locate_receiver(box, "a", {0.5, 0.5, z1}), locate_receiver(box, "b", {0.5, 0.5, z2})});
+  ground::ReceiverRecorder rec({locate_receiver(box, "a", {0.5, 0.5, z1}), locate_receiver(box, "b", {0.5, 0.5, z2})});
   // Uniform pressure p(t) on the top face: consistent nodal forces p w_a w_b (GLL area weights).
   std::vector<std::pair<std::size_t, double>> f;
   std::vector<double> area;
@@ -49,10 +50,10 @@ Column run_column(double beta, double z1, double z2, double tau = 0, double* dt_
     }
   const double f0 = 15, t0 = 0.1;
   while (s.t() < 0.1 + 2 * 0.1 + (-z2 + 5) / 300) {
-    const double p = ricker_n(s.t(), f0, t0, 1000);
+    const double p = ground::ricker(s.t(), f0, t0, 1000);
     for (std::size_t i = 0; i < f.size(); ++i) f[i].second = -p * area[i];
     s.step(f);
-    rec.record(s);
+    record_step(rec, s);
   }
   return {rec.t_s(), rec.series(0, 5), rec.series(1, 5)};
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/ground/ricker.hpp"
 #include "roadvib/sem/explicit_stepper.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -37,7 +38,7 @@ std::vector<double> energy_history(const ElasticBox& box, double duration, int e
   std::vector<double> e;
   const double f0 = 30, t0 = 1.5 / f0;
   for (long n = 0; s.t() < duration; ++n) {
-    s.step({{origin_dof_z(box), -0.25 * ricker_n(s.t(), f0, t0, 1000)}});
+    s.step({{origin_dof_z(box), -0.25 * ground::ricker(s.t(), f0, t0, 1000)}});
     if (n % every == 0 || s.t() >= duration) e.push_back(s.energy_j()), t_out.push_back(s.t() - s.dt());
   }
   return e;

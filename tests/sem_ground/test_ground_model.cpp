@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <sstream>
 
+#include "roadvib/ground/ricker.hpp"
 #include "roadvib/sem/ground_run.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -213,7 +214,7 @@ TEST(SemGroundModel, NoRoadModelReproducesLambLayered) {
   const std::size_t load = ElasticBox::dof(model.box.grid().node(model.box.grid().nxn() / 2, model.box.grid().nyn() / 2,
                                                                  model.box.grid().nzn() - 1), 2);
   const auto r = run_ground_loaded(
-      model, [&](double t, auto& out) { out.emplace_back(load, -ricker_n(t, 30, lamb.input.t0_s, 1000)); }, c, log);
+      model, [&](double t, auto& out) { out.emplace_back(load, -ground::ricker(t, 30, lamb.input.t0_s, 1000)); }, c, log);
   for (std::size_t k = 0; k < 2; ++k) {
     const auto &a = lamb.recorder.series(k, 5), &b = r.recorder.series(k, 5);
     ASSERT_EQ(a.size(), b.size());

@@ -4,27 +4,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/progress.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/fem/central_difference.hpp"
 #include "roadvib/fem/newmark.hpp"
+#include "roadvib/ground/ricker.hpp"
 
 namespace roadvib::hemisphere {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
-double ricker(double t, double f0, double t0, double F0) {
-  const double a = std::numbers::pi * std::numbers::pi * f0 * f0 * (t - t0) * (t - t0);
-  return F0 * (1 - 2 * a) * std::exp(-a);
-}
 
 std::string receiver_name(double d) { return fmt::format("r{:g}m", d); }
 
@@ -110,29 +99,29 @@ namespace {
 /// Implicit Newmark with the consistent mass (the paper's scheme): the effective matrix factorised once.
 void step_implicit(const GroundSystem& sys, const Eigen::VectorXd& f_unit, const PointLoadCase& c, std::size_t n_steps,
                    PointLoadResult& res, std::ostream& log) {
-  auto t = std::chrono::steady_clock::now();
+  Stopwatch t;
   fem::NewmarkAverageAcceleration nm(sys.K, sys.C, sys.M, c.dt_s);
-  res.factor_s = seconds_since(t);
+  res.factor_s = t.seconds();
   res.factor_nonzeros = nm.solver().stats().factor_nonzeros;
   log << fmt::format("system: {} unknowns, factor {} nonzeros, assembly {:.1f} s, factorisation {:.1f} s\n", res.n_dofs,
                      res.factor_nonzeros, res.assembly_s, res.factor_s);
   log << fmt::format("stepping: implicit Newmark, dt = {:g} s, {} steps to {:g} s\n", c.dt_s, n_steps,
                      static_cast<double>(n_steps) * c.dt_s);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(res.n_dofs);
-  nm.initialise(zero, zero, ricker(0, c.f0_hz, c.t0_s, c.force_N) * f_unit);
-  res.recorder.record(0, nm.u(), nm.v(), nm.a());
+  nm.initialise(zero, zero, ground::ricker(0, c.f0_hz, c.t0_s, c.force_N) * f_unit);
+  res.recorder.record(0, nm.u().data(), nm.v().data(), nm.a().data());
   Progress progress("lamb: stepping", c.progress);
-  t = std::chrono::steady_clock::now();
+  t.restart();
   Eigen::VectorXd f(res.n_dofs);
   for (std::size_t n = 1; n <= n_steps; ++n) {
     const double tn = static_cast<double>(n) * c.dt_s;
-    f = ricker(tn, c.f0_hz, c.t0_s, c.force_N) * f_unit;
+    f = ground::ricker(tn, c.f0_hz, c.t0_s, c.force_N) * f_unit;
     nm.step(f);
-    res.recorder.record(tn, nm.u(), nm.v(), nm.a());
+    res.recorder.record(tn, nm.u().data(), nm.v().data(), nm.a().data());
     progress.update(static_cast<double>(n) / static_cast<double>(n_steps));
   }
   progress.finish();
-  res.stepping_s = seconds_since(t);
+  res.stepping_s = t.seconds();
 }
 
 fem::CentralDifferenceOptions explicit_options(const GroundSystem& sys, const PointLoadCase& c) {
@@ -162,19 +151,19 @@ void step_explicit(const GroundSystem& sys, const Eigen::VectorXd& f_unit, const
   res.dt_stable_s = cd.dt_limit_s();
   res.damping_products_per_step = cd.damping_products_per_step();
   Progress progress("lamb: stepping", c.progress);
-  const auto t = std::chrono::steady_clock::now();
+  const Stopwatch t;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(res.n_dofs);
-  cd.initialise(zero, zero, ricker(0, c.f0_hz, c.t0_s, c.force_N) * f_unit);
+  cd.initialise(zero, zero, ground::ricker(0, c.f0_hz, c.t0_s, c.force_N) * f_unit);
   Eigen::VectorXd f(res.n_dofs);
   for (std::size_t n = 0; n <= n_steps; ++n) {
     const double tn = static_cast<double>(n) * c.dt_s;
-    f = ricker(tn, c.f0_hz, c.t0_s, c.force_N) * f_unit;
+    f = ground::ricker(tn, c.f0_hz, c.t0_s, c.force_N) * f_unit;
     cd.step(f);
-    res.recorder.record(tn, cd.u_prev(), cd.v_prev(), cd.a_prev());
+    res.recorder.record(tn, cd.u_prev().data(), cd.v_prev().data(), cd.a_prev().data());
     progress.update(static_cast<double>(n) / static_cast<double>(n_steps));
   }
   progress.finish();
-  res.stepping_s = seconds_since(t);
+  res.stepping_s = t.seconds();
   res.mass_iterations_per_step = static_cast<double>(cd.mass_solve_iterations() - mass_iterations_setup) /
                                  static_cast<double>(n_steps + 2);
 }
@@ -189,24 +178,21 @@ PointLoadResult run_point_load(const PointLoadCase& in, std::ostream& log) {
 
   const mesh::GroundMeshSpec spec = point_load_mesh_spec(c);
   const RegionMaterials mats = point_load_materials(c);
-  auto t = std::chrono::steady_clock::now();
+  Stopwatch t;
   const mesh::GroundMesh mesh = mesh::build_ground_mesh(spec, c.verbose);
-  res.mesh_s = seconds_since(t);
+  res.mesh_s = t.seconds();
   res.n_nodes = mesh.nodes.size();
   res.n_elements = mesh.n_elements();
   log << fmt::format("mesh: {} nodes, {} elements (order {}), radius {:g} m, size {:g} m, {:.1f} s\n", res.n_nodes,
                      res.n_elements, c.order, c.radius_m, c.size_m, res.mesh_s);
-  for (const auto& [name, m] : mats)
-    log << fmt::format("damping {}: beta = {:g} s, xi = beta pi f = {:.4f} at f0 = {:g} Hz, {:.4f} at f_max = {:g} Hz\n",
-                       name, m.beta_s, m.damping_ratio(c.f0_hz), c.f0_hz, m.damping_ratio(c.fmax_hz), c.fmax_hz);
 
-  t = std::chrono::steady_clock::now();
+  t.restart();
   const GroundSystem sys = assemble_ground_system(mesh, mats, {c.ring_dashpots, expl});
   std::vector<ReceiverSpec> rs;
   for (double d : c.receiver_distances_m) rs.push_back({receiver_name(d), {0, d, 0}});
-  res.recorder = ReceiverRecorder(locate_receivers(mesh, sys.dofs, rs));
+  res.recorder = ground::ReceiverRecorder(locate_receivers(mesh, sys.dofs, rs));
   const Eigen::VectorXd f_unit = point_force(sys.dofs, mesh.node_sets.at("load").at(0), {0, 0, -1});
-  res.assembly_s = seconds_since(t);
+  res.assembly_s = t.seconds();
   res.n_dofs = sys.dofs.n_dofs();
 
   fem::StableStep stable;
@@ -214,7 +200,7 @@ PointLoadResult run_point_load(const PointLoadCase& in, std::ostream& log) {
     // The stable step of the scheme as CentralDifference will use it (same Lanczos estimate, deterministic).
     // Diagonal mass: with the Chebyshev damping filter at most 1 - sqrt((1 - eps)/(1 + eps)) ~ 10 % below
     // 2 / omega_max; consistent mass: the lagged limit with C.
-    t = std::chrono::steady_clock::now();
+    t.restart();
     stable = explicit_stable_step(sys, c);
     const fem::StableStep& st = stable;
     double limit = st.dt_lagged_s;
@@ -223,14 +209,15 @@ PointLoadResult run_point_load(const PointLoadCase& in, std::ostream& log) {
       limit = st.dt_undamped_s * std::sqrt((1 - eps) / (1 + eps));
     }
     if (c.dt_s == 0) c.dt_s = 0.95 * limit;
-    res.factor_s = seconds_since(t);
+    res.factor_s = t.seconds();
     log << fmt::format("system: {} unknowns, assembly {:.1f} s, stable step {:.3g} s (omega_max {:.4g} rad/s, {:.1f} s)\n",
                        res.n_dofs, res.assembly_s, limit, st.omega_max_rad_s, res.factor_s);
   }
   res.input = c;
   res.dt_s = c.dt_s;
-  res.resolution = resolution_check(mesh, mats, c.fmax_hz, 10.0, expl ? c.dt_s : 0.0);
-  for (const auto& line : format_resolution(res.resolution, c.fmax_hz)) log << line << '\n';
+  res.resolution = resolution_check(mesh, mats, c.fmax_hz, c.f0_hz, 10.0, expl ? c.dt_s : 0.0);
+  for (const auto& line : ground::format_resolution(res.resolution)) log << line << '\n';
+  for (const auto& w : ground::resolution_warnings(res.resolution)) log << "warning: " << w << '\n';
 
   const auto n_steps = static_cast<std::size_t>(std::ceil(c.duration_s / c.dt_s - 1e-9));
   res.n_steps = n_steps;

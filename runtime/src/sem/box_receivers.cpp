@@ -1,4 +1,4 @@
-// Receivers of the spectral-element box: Lagrange interpolation weights and recording.
+// Receivers of the spectral-element box: Lagrange interpolation weights and the state of a leapfrog step.
 #include "roadvib/sem/box_receivers.hpp"
 
 #include <fmt/format.h>
@@ -7,7 +7,7 @@
 
 namespace roadvib::sem {
 
-BoxReceiver locate_receiver(const ElasticBox& box, std::string name, const std::array<double, 3>& p) {
+ground::Receiver locate_receiver(const ElasticBox& box, std::string name, const std::array<double, 3>& p) {
   const BoxGrid& g = box.grid();
   std::size_t e[3];
   double xi[3];
@@ -18,7 +18,7 @@ BoxReceiver locate_receiver(const ElasticBox& box, std::string name, const std::
                        fmt::format("({:g}, {:g}, {:g}) m lies outside the model (x {:g}..{:g}, y {:g}..{:g}, z {:g}..0 m)",
                                    p[0], p[1], p[2], g.x_m.front(), g.x_m.back(), g.y_m.front(), g.y_m.back(),
                                    g.z_m.front()));
-  BoxReceiver r{std::move(name), p, {}};
+  ground::Receiver r{std::move(name), p, {}};
   const auto lx = lagrange_basis(box.gll(), xi[0]), ly = lagrange_basis(box.gll(), xi[1]),
              lz = lagrange_basis(box.gll(), xi[2]);
   const auto n = std::size_t(g.order);
@@ -31,31 +31,21 @@ BoxReceiver locate_receiver(const ElasticBox& box, std::string name, const std::
   return r;
 }
 
-void BoxRecorder::record(const ExplicitStepper& s) {
-  if (data_.empty()) data_.assign(9 * rec_.size(), {});
-  t_.push_back(s.t() - s.dt());
+void record_step(ground::ReceiverRecorder& recorder, const ExplicitStepper& s) {
+  const auto& receivers = recorder.receivers();
+  std::vector<double> state(ground::kReceiverComponents * receivers.size(), 0.0);
   const auto &u = s.u_prev(), &v0 = s.v_half_prev(), &v1 = s.v_half();
-  for (std::size_t r = 0; r < rec_.size(); ++r) {
-    double out[9] = {};
-    for (const auto& [node, w] : rec_[r].weights)
+  for (std::size_t r = 0; r < receivers.size(); ++r) {
+    double* out = state.data() + ground::kReceiverComponents * r;
+    for (const auto& [node, w] : receivers[r].weights)
       for (int c = 0; c < 3; ++c) {
         const std::size_t i = 3 * node + std::size_t(c);
         out[c] += w * u[i];
         out[3 + c] += w * 0.5 * (v0[i] + v1[i]);
         out[6 + c] += w * (v1[i] - v0[i]) / s.dt();
       }
-    for (int k = 0; k < 9; ++k) data_[9 * r + std::size_t(k)].push_back(out[k]);
   }
-}
-
-Table BoxRecorder::table() const {
-  static const char* suffix[9] = {"ux_m", "uy_m", "uz_m", "vx_m_s", "vy_m_s", "vz_m_s", "ax_m_s2", "ay_m_s2", "az_m_s2"};
-  Table t;
-  t.add_column("t_s", t_);
-  for (std::size_t r = 0; r < rec_.size(); ++r)
-    for (int k = 0; k < 9; ++k)
-      t.add_column(rec_[r].name + "_" + suffix[k], data_.empty() ? std::vector<double>{} : series(r, k));
-  return t;
+  recorder.record(s.t() - s.dt(), state);
 }
 
 }  // namespace roadvib::sem

@@ -2,72 +2,19 @@
 #include "roadvib/sem/ground_run.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <functional>
-#include <limits>
 #include <numbers>
 #include <optional>
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/progress.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/sem/box_snapshots.hpp"
 #include "roadvib/sem/explicit_stepper.hpp"
 
 namespace roadvib::sem {
-
-std::vector<std::string> ground_resolution(const ElasticBox& box, double fmax, double dt, std::vector<std::string>& warnings,
-                                           const std::vector<std::uint8_t>* fine, int substeps) {
-  const BoxGrid& g = box.grid();
-  const int n = g.order;
-  const double gll_min = (box.gll().x[1] - box.gll().x[0]) / 2;
-  struct Acc {
-    std::size_t count = 0;
-    double hmax = 0, hmin = std::numeric_limits<double>::infinity(), courant = 0;
-  };
-  std::vector<Acc> acc(box.regions().size());
-  for (std::size_t ez = 0; ez < g.nez(); ++ez)
-    for (std::size_t ey = 0; ey < g.ney(); ++ey)
-      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
-        const std::size_t e = g.element(ex, ey, ez);
-        if (box.is_void(e)) continue;
-        const double h[3] = {g.x_m[ex + 1] - g.x_m[ex], g.y_m[ey + 1] - g.y_m[ey], g.z_m[ez + 1] - g.z_m[ez]};
-        std::vector<std::uint16_t> seen;
-        for (int k = 0; k <= n; ++k) {
-          const auto r = box.level_region(e, k);
-          if (std::find(seen.begin(), seen.end(), r) != seen.end()) continue;
-          seen.push_back(r);
-          auto& a = acc[r];
-          ++a.count;
-          a.hmax = std::max({a.hmax, h[0], h[1], h[2]});
-          a.hmin = std::min({a.hmin, h[0], h[1], h[2]});
-          const double dt_e = fine && (*fine)[e] ? dt / substeps : dt;  // the fine elements' substep
-          a.courant = std::max(a.courant, box.regions()[r].cp_m_s() * dt_e / (gll_min * std::min({h[0], h[1], h[2]})));
-        }
-      }
-  std::vector<std::string> out;
-  out.push_back(fmt::format("resolution check at f_max = {:g} Hz (spectral elements of order {}; target >= 5 GLL points per "
-                            "shear wavelength; dt = {:.4g} s{}):",
-                            fmax, n, dt,
-                            substeps > 1 ? fmt::format(", the road's elements {} substeps of {:.4g} s", substeps, dt / substeps)
-                                         : std::string()));
-  for (std::size_t r = 0; r < acc.size(); ++r) {
-    if (acc[r].count == 0) continue;
-    const auto& m = box.regions()[r];
-    const double lambda = m.cs_m_s() / fmax, ppw = n * lambda / acc[r].hmax;
-    const double courant = acc[r].courant;
-    out.push_back(fmt::format("  {:<16} {:7d} elements  h {:.3g}..{:.3g} m  lambda_S {:.3g} m  {:.1f} points per wavelength  "
-                              "Courant {:.2f}{}",
-                              m.name, acc[r].count, acc[r].hmin, acc[r].hmax, lambda, ppw, courant,
-                              ppw < 5 ? "  TOO COARSE" : ""));
-    if (ppw < 5)
-      warnings.push_back(fmt::format("{}: {:.1f} GLL points per shear wavelength at {:g} Hz (< 5): trust the results only "
-                                     "below {:.3g} Hz",
-                                     m.name, ppw, fmax, fmax * ppw / 5));
-  }
-  return out;
-}
 
 GroundSteps plan_ground_steps(const GroundModel& model, double dt_s, bool local_time_stepping, double cutoff_hz) {
   GroundSteps st;
@@ -90,7 +37,7 @@ GroundSteps plan_ground_steps(const GroundModel& model, double dt_s, bool local_
 GroundRunResult run_ground_loaded(const GroundModel& model,
                                   const std::function<void(double, std::vector<std::pair<std::size_t, double>>&)>& load,
                                   const GroundRunCase& c, std::ostream& log, OutputDir* dir) {
-  const auto t_start = std::chrono::steady_clock::now();
+  const Stopwatch setup;
   require(c.duration_s > 0, "--duration-s", "must be positive");
   require(c.ramp_s >= 0, "--ramp-s", "must not be negative");
   GroundRunResult res;
@@ -108,9 +55,9 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
     stepper_store.emplace(box, dt, LocalTimeStepping{st.fine_element, st.substeps, st.stable_dt_s}, st.damping_tau_s);
   ExplicitStepper& stepper = *stepper_store;
   res.dt_s = dt, res.stable_dt_s = stepper.stable_dt(), res.substeps = stepper.substeps();
-  std::vector<BoxReceiver> recs;
+  std::vector<ground::Receiver> recs;
   for (const auto& [name, p] : c.receivers) recs.push_back(locate_receiver(box, name, p));
-  res.recorder = BoxRecorder(std::move(recs));
+  res.recorder = ground::ReceiverRecorder(std::move(recs));
   const auto n_steps = static_cast<std::size_t>(std::ceil(c.duration_s / dt - 1e-9)) + 1;
   res.n_steps = n_steps;
   log << fmt::format("ground model: order {}, {} elements ({} x {} x {}; {} void, {} with road layers inside), {} nodes, "
@@ -123,8 +70,8 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
                          : std::string());
   std::optional<BoxSnapshots> snaps;
   if (dir && c.snapshot_every > 0) snaps.emplace(box, *dir, BoxSnapshots::Part::surface, c.snapshot_every, "surface");
-  res.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const auto t_step = std::chrono::steady_clock::now();
+  res.setup_s = setup.seconds();
+  const Stopwatch stepping;
   Progress progress(c.label + ": stepping", c.progress);
   std::vector<std::pair<std::size_t, double>> f;
   for (std::size_t s = 0; s < n_steps; ++s) {
@@ -136,14 +83,14 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
       for (auto& p : f) p.second *= w;
     }
     stepper.step(f);
-    res.recorder.record(stepper);
+    record_step(res.recorder, stepper);
     if (snaps) snaps->record(stepper);
     progress.update(double(s + 1) / double(n_steps));
   }
   progress.finish();
   if (snaps) snaps->finish();
-  res.stepping_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count();
-  res.peak_rss_mb = peak_rss_mb();
+  res.stepping_s = stepping.seconds();
+  res.peak_rss_mb = roadvib::peak_rss_mb();
   log << fmt::format("setup {:.2f} s, stepping {:.2f} s ({:.3g} ms per step), peak memory {:.0f} MB\n", res.setup_s,
                      res.stepping_s, 1e3 * res.stepping_s / double(n_steps), res.peak_rss_mb);
   return res;

@@ -3,31 +3,20 @@
 #include "roadvib/sem/point_load_box.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/progress.hpp"
+#include "roadvib/common/resources.hpp"
+#include "roadvib/ground/ricker.hpp"
+#include "roadvib/sem/box_receivers.hpp"
+#include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/box_snapshots.hpp"
 
 namespace roadvib::sem {
-
-double ricker_n(double t, double f0, double t0, double F0) {
-  const double a = std::numbers::pi * std::numbers::pi * f0 * f0 * (t - t0) * (t - t0);
-  return F0 * (1 - 2 * a) * std::exp(-a);
-}
-
-double peak_rss_mb() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
-}
 
 PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   PointLoadBoxCase c = in;
@@ -58,43 +47,8 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   return c;
 }
 
-std::vector<std::string> box_resolution(const ElasticBox& box, double fmax, double dt, std::vector<std::string>& warnings) {
-  const BoxGrid& g = box.grid();
-  const int n = g.order;
-  const double gll_min = (box.gll().x[1] - box.gll().x[0]) / 2;  // smallest GLL interval / element edge
-  std::vector<std::string> out;
-  out.push_back(fmt::format("resolution check at f_max = {:g} Hz (spectral elements of order {}; target >= 5 GLL points "
-                            "per shear wavelength):", fmax, n));
-  for (std::size_t r = 0; r < box.regions().size(); ++r) {
-    double hmax = 0, hmin = std::numeric_limits<double>::infinity();
-    std::size_t count = 0;
-    for (std::size_t ez = 0; ez < g.nez(); ++ez)
-      for (std::size_t ey = 0; ey < g.ney(); ++ey)
-        for (std::size_t ex = 0; ex < g.nex(); ++ex) {
-          if (box.region_of(g.element(ex, ey, ez)) != r) continue;
-          const double h[3] = {g.x_m[ex + 1] - g.x_m[ex], g.y_m[ey + 1] - g.y_m[ey], g.z_m[ez + 1] - g.z_m[ez]};
-          hmax = std::max({hmax, h[0], h[1], h[2]});
-          hmin = std::min({hmin, h[0], h[1], h[2]});
-          ++count;
-        }
-    if (count == 0) continue;
-    const auto& m = box.regions()[r];
-    const double lambda = m.cs_m_s() / fmax;
-    const double ppw = n * lambda / hmax;
-    const double courant = m.cp_m_s() * dt / (gll_min * hmin);
-    out.push_back(fmt::format("  {:<12} {:7d} elements  h_max {:.3g} m  lambda_S {:.3g} m  {:.2f} elements and {:.1f} points "
-                              "per wavelength  Courant {:.2f}{}",
-                              m.name, count, hmax, lambda, lambda / hmax, ppw, courant, ppw < 5 ? "  TOO COARSE" : ""));
-    if (ppw < 5)
-      warnings.push_back(fmt::format("{}: {:.1f} GLL points per shear wavelength at {:g} Hz (< 5): refine (--size-m) or "
-                                     "trust the results only below {:.3g} Hz",
-                                     m.name, ppw, fmax, fmax * ppw / 5));
-  }
-  return out;
-}
-
 PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& log, OutputDir* dir) {
-  const auto t_start = std::chrono::steady_clock::now();
+  const Stopwatch setup;
   PointLoadBoxResult res;
   const PointLoadBoxCase c = resolved(in);
   res.input = c;
@@ -130,15 +84,12 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   const double dt = c.dt_s > 0 ? c.dt_s : 0.9 * dt_stable;
   ExplicitStepper stepper(box, dt, lambda_max);  // InputError("--dt-s") above the limit
   res.dt_s = dt, res.stable_dt_s = stepper.stable_dt();
-  res.resolution = box_resolution(box, c.fmax_hz, dt, res.warnings);
-  for (const auto& l : res.resolution) log << l << "\n";
-  for (const auto& m : regions)
-    log << fmt::format("  damping of {}: C = beta K, beta = {:g} s, damping ratio xi(f) = beta pi f: {:.3g} at f0, {:.3g} at "
-                       "f_max\n",
-                       m.name, m.beta_s, m.damping_ratio(c.f0_hz), m.damping_ratio(c.fmax_hz));
-  std::vector<BoxReceiver> recs;
+  res.resolution = box_resolution(box, c.fmax_hz, c.f0_hz, dt);
+  res.warnings = ground::resolution_warnings(res.resolution);
+  for (const auto& l : ground::format_resolution(res.resolution)) log << l << "\n";
+  std::vector<ground::Receiver> recs;
   for (double d : c.receiver_distances_m) recs.push_back(locate_receiver(box, fmt::format("r{:g}m", d), {0.0, d, 0.0}));
-  res.recorder = BoxRecorder(std::move(recs));
+  res.recorder = ground::ReceiverRecorder(std::move(recs));
   // The load on the node at the origin (a GLL node of the grid): the whole force, or its quarter.
   std::size_t e0[3];
   double xi0[3];
@@ -160,8 +111,8 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
                      c.quarter ? " (one quarter, symmetry planes x = 0 and y = 0)" : "", c.size_m, L, dt,
                      stepper.stable_dt(), n_steps);
   for (const auto& w : res.warnings) log << "warning: " << w << "\n";
-  const auto t_setup = std::chrono::steady_clock::now();
-  res.setup_s = std::chrono::duration<double>(t_setup - t_start).count();
+  res.setup_s = setup.seconds();
+  const Stopwatch stepping;
   std::optional<BoxSnapshots> snaps;
   if (dir && c.snapshot_every > 0)
     snaps.emplace(box, *dir, c.snapshot_part == "surface" ? BoxSnapshots::Part::surface : BoxSnapshots::Part::volume,
@@ -169,17 +120,17 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   Progress progress("lamb: stepping", c.progress);
   std::vector<std::pair<std::size_t, double>> f{{load_dof, 0.0}};
   for (std::size_t s = 0; s < n_steps; ++s) {
-    f[0].second = -share * ricker_n(stepper.t(), c.f0_hz, c.t0_s, c.force_N);  // downward (-z)
+    f[0].second = -share * ground::ricker(stepper.t(), c.f0_hz, c.t0_s, c.force_N);  // downward (-z)
     stepper.step(f);
-    res.recorder.record(stepper);
+    record_step(res.recorder, stepper);
     if (snaps) snaps->record(stepper);
     progress.update(double(s + 1) / double(n_steps));
   }
   progress.finish();
   if (snaps) snaps->finish(), log << fmt::format("{} snapshots ({}) in snapshots/, collection {}.pvd\n", snaps->count(), c.snapshot_part, c.snapshot_part);
   res.n_steps = n_steps;
-  res.stepping_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
-  res.peak_rss_mb = peak_rss_mb();
+  res.stepping_s = stepping.seconds();
+  res.peak_rss_mb = roadvib::peak_rss_mb();
   log << fmt::format("setup {:.2f} s, stepping {:.2f} s ({:.3g} ms per step, {:.3g} us per element and step), peak memory "
                      "{:.0f} MB\n",
                      res.setup_s, res.stepping_s, 1e3 * res.stepping_s / double(n_steps),

@@ -9,20 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "roadvib/ground/layer.hpp"
 #include "roadvib/hemisphere/assembly.hpp"
 #include "roadvib/hemisphere/receivers.hpp"
 #include "roadvib/hemisphere/resolution.hpp"
 
 namespace roadvib::hemisphere {
 
-/// A soil layer, top first; the last one is the half-space (its thickness is ignored).
-struct SoilLayer {
-  double thickness_m = 0;
-  fem::Material material;
-};
-
 struct PointLoadCase {
-  std::vector<SoilLayer> layers;
+  std::vector<ground::Layer> layers;  ///< top first; the last is the half-space
   double f0_hz = 15.0;              ///< Ricker centre frequency
   double t0_s = 0;                  ///< Ricker delay; 0 -> 1.5 / f0
   double force_N = 1000.0;          ///< F0
@@ -49,9 +44,6 @@ struct PointLoadCase {
 /// The defaults filled in and the inputs validated (InputError naming the option).
 PointLoadCase resolved(const PointLoadCase& c);
 
-/// Ricker wavelet F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2) (issue 4, item 5).
-double ricker(double t_s, double f0_hz, double t0_s, double F0_N);
-
 /// Receiver name for a distance: 8 -> "r8m", 2.5 -> "r2.5m".
 std::string receiver_name(double distance_m);
 
@@ -63,8 +55,8 @@ RegionMaterials point_load_materials(const PointLoadCase& resolved_case);
 
 struct PointLoadResult {
   PointLoadCase input;              ///< resolved
-  ReceiverRecorder recorder{{}};
-  std::vector<RegionResolution> resolution;
+  ground::ReceiverRecorder recorder;
+  ground::ResolutionReport resolution;
   std::size_t n_nodes = 0, n_elements = 0;
   long n_dofs = 0, factor_nonzeros = 0;  ///< factor_nonzeros: implicit only
   std::string scheme;                   ///< "implicit" or "explicit"

@@ -1,17 +1,16 @@
-// Receivers of the ground step at any coordinates (issue 4, item 4): the element containing the point is
-// found by a bounding-box grid search and the inverse isoparametric map (Newton on x(xi) = p), and the
-// field is interpolated with that element's shape functions (not the nearest node). Output: receivers.csv
-// with t_s then NAME_ux_m, NAME_uy_m, NAME_uz_m, NAME_vx_m_s, ..., NAME_az_m_s2 per receiver.
+// Receivers of the ground step at any coordinates: the element containing the point is found by a
+// bounding-box grid search and the inverse isoparametric map (Newton on x(xi) = p), and the field is
+// interpolated with that element's shape functions (not the nearest node), through the tie transformation
+// onto the reduced nodes. The recorder and receivers.csv are the ground layer's (ground/receivers.hpp).
 #pragma once
 
 #include <array>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "roadvib/common/csv.hpp"
+#include "roadvib/ground/receivers.hpp"
 #include "roadvib/hemisphere/dof_map.hpp"
 
 namespace roadvib::hemisphere {
@@ -47,37 +46,10 @@ class PointLocator {
   std::vector<Item> items_;
 };
 
-/// A located receiver: the field at it is sum_k weight_k u(reduced node_k).
-struct Receiver {
-  std::string name;
-  mesh::Vec3 position_m{};
-  PointLocation location;
-  std::vector<std::pair<std::size_t, double>> weights;  ///< (reduced node, weight)
-  /// The interpolated vector (x, y, z) of a reduced field (3 per reduced node).
-  std::array<double, 3> interpolate(const Eigen::VectorXd& field) const;
-};
-
-/// Locates every receiver; InputError("receiver NAME", ...) for a point outside the model or a name that
-/// is empty, repeated or not usable in a CSV header.
-std::vector<Receiver> locate_receivers(const mesh::GroundMesh& mesh, const DofMap& dofs,
-                                       const std::vector<ReceiverSpec>& specs);
-
-/// Time series of u, v, a at the receivers.
-class ReceiverRecorder {
- public:
-  explicit ReceiverRecorder(std::vector<Receiver> receivers);
-  void record(double t_s, const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
-  const std::vector<Receiver>& receivers() const { return receivers_; }
-  const std::vector<double>& t_s() const { return t_; }
-  /// Component c of receiver r: 0-2 u x y z [m], 3-5 v [m/s], 6-8 a [m/s^2].
-  const std::vector<double>& series(std::size_t r, int c) const { return data_[9 * r + static_cast<std::size_t>(c)]; }
-  /// The table of receivers.csv (header of issue 4).
-  Table table() const;
-
- private:
-  std::vector<Receiver> receivers_;
-  std::vector<double> t_;
-  std::vector<std::vector<double>> data_;
-};
+/// Locates every receiver: its weights are over the reduced nodes (3 values per reduced node in a field).
+/// InputError("receiver NAME", ...) for a point outside the model or a name that is empty, repeated or not
+/// usable in a CSV header.
+std::vector<ground::Receiver> locate_receivers(const mesh::GroundMesh& mesh, const DofMap& dofs,
+                                               const std::vector<ReceiverSpec>& specs);
 
 }  // namespace roadvib::hemisphere

@@ -14,19 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "roadvib/ground/layer.hpp"
 #include "roadvib/sem/elastic_box.hpp"
-#include "roadvib/sem/point_load_box.hpp"
 
 namespace roadvib::sem {
 
-struct RoadLayer {
-  double thickness_m = 0;
-  fem::Material material;  ///< its name is the region's name
-};
-
 struct GroundModelSpec {
-  std::vector<Layer> soil;            ///< top first; the last is the half-space
-  std::vector<RoadLayer> road;        ///< top first; empty: no road
+  std::vector<ground::Layer> soil;    ///< top first; the last is the half-space
+  std::vector<ground::Layer> road;    ///< top first; empty: no road
   double road_width_m = 7.0;
   double road_axis_y_m = 1.75;
   double road_min_element_m = 0.3;    ///< road layers are grouped top-down into elements at least this thick

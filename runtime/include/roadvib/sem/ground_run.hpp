@@ -52,8 +52,7 @@ struct GroundRunCase {
 };
 
 struct GroundRunResult {
-  BoxRecorder recorder{{}};
-  std::vector<std::string> resolution, warnings;
+  ground::ReceiverRecorder recorder;
   std::size_t n_elements = 0, n_void = 0, n_layered = 0, n_nodes = 0, n_dofs = 0, n_steps = 0;
   double dt_s = 0, stable_dt_s = 0, setup_s = 0, stepping_s = 0, peak_rss_mb = 0;
   int substeps = 1;
@@ -68,13 +67,5 @@ GroundRunResult run_ground(const GroundModel& model, const MovingTyreLoads& load
 GroundRunResult run_ground_loaded(const GroundModel& model,
                                   const std::function<void(double, std::vector<std::pair<std::size_t, double>>&)>& load,
                                   const GroundRunCase& c, std::ostream& log, OutputDir* dir = nullptr);
-
-/// Resolution check of a ground model (issue 4 item 3, issue 5): per region elements and GLL points per
-/// shear wavelength at f_max, the Courant number of the step; layered road elements are reported per layer
-/// with the GLL spacing through the thickness.
-/// With `fine` (one flag per element) the flagged elements' Courant number uses dt / substeps.
-std::vector<std::string> ground_resolution(const ElasticBox& box, double fmax_hz, double dt_s,
-                                           std::vector<std::string>& warnings,
-                                           const std::vector<std::uint8_t>* fine = nullptr, int substeps = 1);
 
 }  // namespace roadvib::sem

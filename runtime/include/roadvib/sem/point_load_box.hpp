@@ -10,18 +10,14 @@
 #include <vector>
 
 #include "roadvib/common/output_dir.hpp"
-#include "roadvib/fem/material.hpp"
+#include "roadvib/ground/layer.hpp"
+#include "roadvib/ground/resolution.hpp"
 #include "roadvib/sem/box_receivers.hpp"
 
 namespace roadvib::sem {
 
-struct Layer {
-  double thickness_m = 0;  ///< ignored for the last layer (the half-space)
-  fem::Material material;
-};
-
 struct PointLoadBoxCase {
-  std::vector<Layer> layers;
+  std::vector<ground::Layer> layers;  ///< top first; the last is the half-space
   double f0_hz = 15.0, t0_s = 0, force_N = 1000.0;
   std::vector<double> receiver_distances_m{4, 8, 12, 16, 20, 24};
   double duration_s = 0;     ///< 0 -> t0 + r_max / (0.9 Cs_min) + 2 / f0
@@ -42,26 +38,15 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& c);
 
 struct PointLoadBoxResult {
   PointLoadBoxCase input;  ///< resolved
-  BoxRecorder recorder{{}};
+  ground::ReceiverRecorder recorder;
   std::size_t n_elements = 0, n_nodes = 0, n_dofs = 0, n_steps = 0;
   double dt_s = 0, stable_dt_s = 0, setup_s = 0, stepping_s = 0;
   double peak_rss_mb = 0;
-  std::vector<std::string> resolution;  ///< the printed resolution-check lines
-  std::vector<std::string> warnings;
+  ground::ResolutionReport resolution;
+  std::vector<std::string> warnings;    ///< those of the resolution report
 };
 
 /// Builds the box, steps and records; log lines go to `log`; snapshots (if asked for) into `dir`.
 PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& c, std::ostream& log, OutputDir* dir = nullptr);
-
-/// Ricker wavelet F0 (1 - 2 pi^2 f0^2 (t - t0)^2) exp(-pi^2 f0^2 (t - t0)^2) (issue 4, item 5).
-double ricker_n(double t_s, double f0_hz, double t0_s, double F0_N);
-
-/// Resolution check of a box (issue 4, item 3): per region, elements and GLL points per shear wavelength
-/// at f_max and the Courant number Cp dt / dx_min; warnings where below 5 points per wavelength.
-std::vector<std::string> box_resolution(const ElasticBox& box, double fmax_hz, double dt_s,
-                                        std::vector<std::string>& warnings);
-
-/// Peak resident memory of this process so far, MB (from /proc/self/status VmHWM).
-double peak_rss_mb();
 
 }  // namespace roadvib::sem
