@@ -14,6 +14,8 @@
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/output_dir.hpp"
+#include "roadvib/ground/resolution.hpp"
+#include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/contact_forces.hpp"
 #include "roadvib/sem/ground_run.hpp"
 
@@ -36,13 +38,13 @@ double time_at(const std::vector<double>& t, const std::vector<double>& x, doubl
 }
 
 /// Soil layers -> materials (beta = eta / (2 pi f_eta), paper eq. 3).
-std::vector<sem::Layer> soil_materials(const std::vector<LayerSpec>& layers, double f_eta) {
-  std::vector<sem::Layer> out;
+std::vector<ground::Layer> soil_materials(const std::vector<LayerSpec>& layers, double f_eta) {
+  std::vector<ground::Layer> out;
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const auto& L = layers[i];
     const std::string item = fmt::format("--soil layer {}", i + 1);
     require(L.eta >= 0, item, "the loss factor must not be negative");
-    out.push_back({std::isinf(L.thickness_m) ? 0.0 : L.thickness_m,
+    out.push_back({L.thickness_m,
                    fem::Material::from_speeds(L.name, L.shear_speed(), L.compression_speed(), L.rho_kg_m3,
                                               fem::Material::beta_from_loss_factor(L.eta, f_eta), item)});
   }
@@ -50,8 +52,8 @@ std::vector<sem::Layer> soil_materials(const std::vector<LayerSpec>& layers, dou
 }
 
 /// Road layers -> materials (undamped: the validation case gives no road damping).
-std::vector<sem::RoadLayer> road_materials(const std::vector<LayerSpec>& layers) {
-  std::vector<sem::RoadLayer> out;
+std::vector<ground::Layer> road_materials(const std::vector<LayerSpec>& layers) {
+  std::vector<ground::Layer> out;
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const auto& L = layers[i];
     out.push_back({L.thickness_m, fem::Material::from_moduli(L.name, L.young_modulus(), L.poisson_ratio(), L.rho_kg_m3, 0.0,
@@ -207,13 +209,12 @@ void run_ground_stage(const GroundCase& c) {
     gc.steps = sem::plan_ground_steps(model, c.dt, c.lts, fc);
     const double dt = gc.steps.dt_s;
     gc.dt_s = dt;
-    const auto resolution = sem::ground_resolution(model.box, c.fmax, dt, warnings,
-                                                   gc.steps.fine_element.empty() ? nullptr : &gc.steps.fine_element,
-                                                   gc.steps.substeps);
+    const auto report = sem::box_resolution(model.box, c.fmax, c.eta_f, dt,
+                                            gc.steps.fine_element.empty() ? nullptr : &gc.steps.fine_element,
+                                            gc.steps.substeps);
+    const auto resolution = ground::format_resolution(report);
+    warnings = ground::resolution_warnings(report);
     for (const auto& l : resolution) std::printf("%s\n", l.c_str());
-    for (const auto& m : model.box.regions())
-      std::printf("  damping of %-16s beta = %.4g s: damping ratio %.3g at %g Hz, %.3g at f_max\n", m.name.c_str(), m.beta_s,
-                  m.damping_ratio(c.eta_f), c.eta_f, m.damping_ratio(c.fmax));
     if (fc > 0) {
       // Loss tangent and modulus of the band-limited model against Kelvin-Voigt (ExplicitStepper's header):
       // M* = M (1 + i w beta / (1 + i w tau)); damping lower by 1 - 1 / (1 + (w tau)^2 + beta w^2 tau), speed

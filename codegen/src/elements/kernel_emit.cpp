@@ -267,16 +267,18 @@ class Emitter {
     s << ";\n}\n\n";
     return ops + static_cast<long>(c.size()) - 1;
   }
+  // d x_i / d xi_k at a reference point: sum_a dN_a/dxi_k X_ai.
+  ex dX(int i, int k, const std::vector<ex>& pt) {
+    ex v = 0;
+    for (int a = 0; a < n_; ++a) v += dN_at(a, k, pt) * X_[3 * a + i];
+    return v;
+  }
   // double J[9] at a point of rule r.
   long jacobian(std::ostream& s, const std::string& ind, const std::vector<ex>& pt) {
     s << ind << "double J[9];\n";
     std::vector<Out> o;
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) {
-        ex v = 0;
-        for (int a = 0; a < n_; ++a) v += dN_at(a, k, pt) * X_[3 * a + i];
-        o.push_back({"J[" + str(3 * i + k) + "]", "=", v});
-      }
+      for (int k = 0; k < 3; ++k) o.push_back({"J[" + str(3 * i + k) + "]", "=", dX(i, k, pt)});
     return block(s, ind, names_, o);
   }
   // Unrolled B^T D B accumulation only while upper-triangle entries x stiffness points <= the limit.
@@ -453,11 +455,7 @@ class Emitter {
     s << "    double T[6];\n";
     std::vector<Out> o;
     for (int k = 0; k < 2; ++k)
-      for (int i = 0; i < 3; ++i) {
-        ex v = 0;
-        for (int a = 0; a < n_; ++a) v += dN_at(a, k, pt) * X_[3 * a + i];
-        o.push_back({"T[" + str(3 * k + i) + "]", "=", v});
-      }
+      for (int i = 0; i < 3; ++i) o.push_back({"T[" + str(3 * k + i) + "]", "=", dX(i, k, pt)});
     long ops = block(s, "    ", names_, o);
     s << "    double a[3];\n";
     o.clear();

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "checks.hpp"
+#include "cosine_hump.hpp"
 #include "roadvib/road/profiles.hpp"
 
 namespace roadvib::road {
@@ -35,26 +36,6 @@ class HalfSine final : public Profile {
   double x0_, h_, l_;
 };
 
-class Cosine final : public Profile {
- public:
-  Cosine(double x0, double h, double l) : x0_(x0), h_(h), l_(l) {}
-  double height_m(double x) const override {
-    const double s = x - x0_;
-    return (s < 0 || s > l_) ? 0.0 : 0.5 * h_ * (1.0 - std::cos(2.0 * pi * s / l_));
-  }
-  double slope(double x) const override {
-    const double s = x - x0_;
-    return (s < 0 || s > l_) ? 0.0 : h_ * pi / l_ * std::sin(2.0 * pi * s / l_);
-  }
-  std::string describe() const override {
-    return fmt::format("one-minus-cosine hump: x_start {} m, height {} m, length {} m", x0_, h_, l_);
-  }
-  double x_begin_m() const override { return x0_; }
-  double x_end_m() const override { return x0_ + l_; }
-
- private:
-  double x0_, h_, l_;
-};
 }  // namespace
 
 ProfilePtr make_half_sine(double x_start_m, double height_m, double length_m) {
@@ -68,7 +49,9 @@ ProfilePtr make_cosine(double x_start_m, double height_m, double length_m) {
   roadvib::detail::require_finite(x_start_m, "x_start_m");
   roadvib::detail::require_nonzero(height_m, "height_m");
   roadvib::detail::require_positive(length_m, "length_m", "zero-length obstacle: must be > 0");
-  return std::make_shared<Cosine>(x_start_m, height_m, length_m);
+  return std::make_shared<detail::CosineHump>(
+      x_start_m, height_m, length_m,
+      fmt::format("one-minus-cosine hump: x_start {} m, height {} m, length {} m", x_start_m, height_m, length_m));
 }
 
 }  // namespace roadvib::road

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "checks.hpp"
+#include "cosine_hump.hpp"
 #include "piecewise_linear.hpp"
 #include "roadvib/road/profiles.hpp"
 
@@ -55,27 +56,6 @@ class SmoothStep final : public Profile {
   double x0_, h_, r_;
 };
 
-// Cosine pothole: h = -D/2 (1 - cos(2 pi s / L)).
-class CosinePothole final : public Profile {
- public:
-  CosinePothole(double x0, double d, double l) : x0_(x0), d_(d), l_(l) {}
-  double height_m(double x) const override {
-    const double s = x - x0_;
-    return (s < 0 || s > l_) ? 0.0 : -0.5 * d_ * (1.0 - std::cos(2.0 * pi * s / l_));
-  }
-  double slope(double x) const override {
-    const double s = x - x0_;
-    return (s < 0 || s > l_) ? 0.0 : -d_ * pi / l_ * std::sin(2.0 * pi * s / l_);
-  }
-  std::string describe() const override {
-    return fmt::format("pothole (cosine): x_start {} m, depth {} m, length {} m", x0_, d_, l_);
-  }
-  double x_begin_m() const override { return x0_; }
-  double x_end_m() const override { return x0_ + l_; }
-
- private:
-  double x0_, d_, l_;
-};
 }  // namespace
 
 ProfilePtr make_step(double x_start_m, double height_m, double rise_m) {
@@ -91,7 +71,10 @@ ProfilePtr make_pothole(double x_start_m, double depth_m, double length_m, Potho
   roadvib::detail::require_finite(x_start_m, "x_start_m");
   roadvib::detail::require_positive(depth_m, "depth_m", "must be > 0 (the depth below the road)");
   roadvib::detail::require_positive(length_m, "length_m", "zero-length obstacle: must be > 0");
-  if (shape == PotholeShape::cosine) return std::make_shared<CosinePothole>(x_start_m, depth_m, length_m);
+  if (shape == PotholeShape::cosine)  // h = -D/2 (1 - cos(2 pi s / L))
+    return std::make_shared<detail::CosineHump>(
+        x_start_m, -depth_m, length_m,
+        fmt::format("pothole (cosine): x_start {} m, depth {} m, length {} m", x_start_m, depth_m, length_m));
   roadvib::detail::require_nonnegative(ramp_m, "ramp_m");
   if (2.0 * ramp_m > length_m)
     throw InputError("ramp_m", fmt::format("two walls of {} m do not fit in the pothole length {} m", ramp_m,
