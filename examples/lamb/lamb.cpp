@@ -21,9 +21,10 @@
 #include "lamb_error.hpp"
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
-#include "roadvib/common/schema.hpp"
+#include "roadvib/common/program.hpp"
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/ground/layer_text.hpp"
+#include "roadvib/ground/receivers.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -42,12 +43,8 @@ struct Options {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"lamb: vertical Ricker point force on a homogeneous or layered half-space; writes DIR/receivers.csv and\n"
-               "prints the error against the closed form of Lamb's problem (homogeneous undamped runs)."};
   Options o;
-  std::string case_file;
   Schema opts("lamb", "lamb");
-  app.add_option("--case", case_file, "TOML case file (keys = option names in snake_case)");
   opts.add("out", o.out, "output directory (required)");
   opts.add("cs_m_s", o.cs, "shear wave speed of the homogeneous half-space, m/s");
   opts.add("cp_m_s", o.cp, "compression wave speed, m/s");
@@ -73,15 +70,10 @@ int main(int argc, char** argv) {
   opts.add("explicit_mass", o.explicit_mass, "hemisphere, explicit: auto (consistent for tet10, lumped for tet4) | lumped | consistent");
   opts.add("snapshot_every", o.snapshot_every, "box: VTU snapshot every N steps into DIR/snapshots + DIR/<part>.pvd (0: none)");
   opts.add("snapshot_part", o.snapshot_part, "box: surface | volume");
-  opts.add_to(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    if (!case_file.empty()) opts.apply_toml(case_file);
-    opts.apply_command_line();
+  const char* description =
+      "lamb: vertical Ricker point force on a homogeneous or layered half-space; writes DIR/receivers.csv and\n"
+      "prints the error against the closed form of Lamb's problem (homogeneous undamped runs).";
+  return stage_main("lamb", description, argc, argv, opts, {}, [&] {
     require(!o.out.empty(), "--out", "an output directory is required");
     require(o.mesh == "box" || o.mesh == "hemisphere", "--mesh", "must be box or hemisphere, got '" + o.mesh + "'");
     require(o.symmetry == "quarter" || o.symmetry == "none", "--symmetry", "must be quarter or none");
@@ -126,24 +118,22 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> vz, vr;
     std::vector<std::string> names;
     double f0 = o.f0, t0 = 0, F0 = o.force;
+    // Both routes record with the ground layer's recorder: vz and vr (= vy on the +y receiver line).
+    auto take = [&](const ground::ReceiverRecorder& rec, double input_t0) {
+      table = rec.table();
+      t = rec.t_s();
+      for (std::size_t r = 0; r < rec.receivers().size(); ++r) {
+        vz.push_back(rec.series(r, 5)), vr.push_back(rec.series(r, 4));
+        names.push_back(rec.receivers()[r].name);
+      }
+      t0 = input_t0;
+    };
     if (o.mesh == "box") {
       const auto res = sem::run_point_load_box(bc, std::cout, &dir);
-      table = res.recorder.table();
-      t = res.recorder.t_s();
-      for (std::size_t r = 0; r < res.recorder.receivers().size(); ++r) {
-        vz.push_back(res.recorder.series(r, 5)), vr.push_back(res.recorder.series(r, 4));
-        names.push_back(res.recorder.receivers()[r].name);
-      }
-      t0 = res.input.t0_s;
+      take(res.recorder, res.input.t0_s);
     } else {
       const auto res = hemisphere::run_point_load(hc, std::cout);
-      table = res.recorder.table();
-      t = res.recorder.t_s();
-      for (std::size_t r = 0; r < res.recorder.receivers().size(); ++r) {
-        vz.push_back(res.recorder.series(r, 5)), vr.push_back(res.recorder.series(r, 4));
-        names.push_back(res.recorder.receivers()[r].name);
-      }
-      t0 = res.input.t0_s;
+      take(res.recorder, res.input.t0_s);
     }
     write_csv(dir.file("receivers.csv"), table);
     {
@@ -167,11 +157,5 @@ int main(int argc, char** argv) {
     dir.commit();
     std::cout << fmt::format("wrote {}\n", dir.final_path("receivers.csv").string());
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "lamb: input error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "lamb: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

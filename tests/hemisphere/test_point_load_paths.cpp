@@ -98,6 +98,17 @@ double difference(const PointLoadResult& a, const PointLoadResult& b, std::size_
   return reference::relative_l2_error(ta, vb, a.recorder.series(r, 5), lo, hi);
 }
 
+/// The explicit run's vz error against the closed form at both receivers is no worse than the implicit
+/// run's by more than 25 % (or 3 points), the figures printed.
+void expect_explicit_as_accurate(const Done& e, const Done& i, const char* label) {
+  for (std::size_t r = 0; r < 2; ++r) {
+    const double ee = lamb_error(e.res, r), ei = lamb_error(i.res, r);
+    std::printf("receiver %s: %svz error explicit %.2f %%, implicit %.2f %%, explicit-implicit %.2f %%\n",
+                e.res.recorder.receivers()[r].name.c_str(), label, 100 * ee, 100 * ei, 100 * difference(i.res, e.res, r));
+    EXPECT_LT(ee, std::max(1.25 * ei, ei + 0.03));
+  }
+}
+
 }  // namespace
 
 TEST(GroundPointLoadExplicit, AsAccurateAsTheImplicitRunOnTheSameMesh) {
@@ -111,12 +122,7 @@ TEST(GroundPointLoadExplicit, AsAccurateAsTheImplicitRunOnTheSameMesh) {
   EXPECT_NE(e.log.find("Courant"), std::string::npos);
   EXPECT_GT(e.res.resolution.regions.at(0).courant, 0);
   EXPECT_EQ(i.res.resolution.regions.at(0).courant, 0);
-  for (std::size_t r = 0; r < 2; ++r) {
-    const double ee = lamb_error(e.res, r), ei = lamb_error(i.res, r);
-    std::printf("receiver %s: vz error explicit %.2f %%, implicit %.2f %%, explicit-implicit %.2f %%\n",
-                e.res.recorder.receivers()[r].name.c_str(), 100 * ee, 100 * ei, 100 * difference(i.res, e.res, r));
-    EXPECT_LT(ee, std::max(1.25 * ei, ei + 0.03));
-  }
+  expect_explicit_as_accurate(e, i, "");
 }
 
 TEST(GroundPointLoadExplicit, Tet10AsAccurateAsTheImplicitRunOnTheSameMesh) {
@@ -133,12 +139,7 @@ TEST(GroundPointLoadExplicit, Tet10AsAccurateAsTheImplicitRunOnTheSameMesh) {
   EXPECT_EQ(e.res.input.explicit_mass, "consistent");  // "auto" for order 2
   EXPECT_TRUE(e.res.consistent_mass);
   EXPECT_LE(e.res.dt_s, e.res.dt_stable_s);
-  for (std::size_t r = 0; r < 2; ++r) {
-    const double ee = lamb_error(e.res, r), ei = lamb_error(i.res, r);
-    std::printf("receiver %s: tet10 vz error explicit %.2f %%, implicit %.2f %%, explicit-implicit %.2f %%\n",
-                e.res.recorder.receivers()[r].name.c_str(), 100 * ee, 100 * ei, 100 * difference(i.res, e.res, r));
-    EXPECT_LT(ee, std::max(1.25 * ei, ei + 0.03));
-  }
+  expect_explicit_as_accurate(e, i, "tet10 ");
 }
 
 TEST(GroundPointLoadExplicit, StepAboveTheStableLimitNamesDtS) {

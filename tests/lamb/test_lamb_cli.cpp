@@ -11,21 +11,30 @@
 #include <fstream>
 #include <string>
 
+#include "../support/files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 int run(const std::string& args, const fs::path& out, std::string& output) {
-  const fs::path log = fs::temp_directory_path() / "roadvib_lamb_cli.log";
-  const std::string cmd = std::string(LAMB_EXE) + " " + args + " --out " + out.string() + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  output.assign(std::istreambuf_iterator<char>(in), {});
-  return rc;
+  return roadvib::test::run_capture(std::string(LAMB_EXE) + " " + args + " --out " + out.string(), output);
 }
 
 const char* kHeader =
     "t_s,r2m_ux_m,r2m_uy_m,r2m_uz_m,r2m_vx_m_s,r2m_vy_m_s,r2m_vz_m_s,r2m_ax_m_s2,r2m_ay_m_s2,r2m_az_m_s2,r3m_ux_m";
+
+/// A run's output: the resolution check (`resolution_words`), the closed-form check of r3m, receivers.csv's
+/// header and lamb_error.csv.
+void expect_run_outputs(const std::string& output, const fs::path& out, const char* resolution_words) {
+  EXPECT_NE(output.find(resolution_words), std::string::npos) << output;
+  EXPECT_NE(output.find("r3m: window"), std::string::npos) << output;
+  std::ifstream csv(out / "receivers.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind(kHeader, 0), 0u) << header;
+  EXPECT_TRUE(fs::exists(out / "lamb_error.csv"));
+}
 
 }  // namespace
 
@@ -68,14 +77,8 @@ TEST(LambCli, SmallBoxRunWritesReceiversCaseAndSnapshots) {
   std::string output;
   ASSERT_EQ(run("--ricker-f0-hz 30 --receivers-m 2,3 --extent-m 6 --duration-s 0.08 --snapshot-every 25", out, output), 0)
       << output;
-  EXPECT_NE(output.find("resolution check at f_max"), std::string::npos) << output;
   EXPECT_NE(output.find("Courant"), std::string::npos) << output;
-  EXPECT_NE(output.find("r3m: window"), std::string::npos) << output;
-  std::ifstream csv(out / "receivers.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header.rfind(kHeader, 0), 0u) << header;
-  EXPECT_TRUE(fs::exists(out / "lamb_error.csv"));
+  expect_run_outputs(output, out, "resolution check at f_max");
   EXPECT_TRUE(fs::exists(out / "case.toml"));
   EXPECT_TRUE(fs::exists(out / "surface.pvd"));
   EXPECT_TRUE(fs::exists(out / "snapshots" / "surface_00000.vtu"));
@@ -98,12 +101,6 @@ TEST(LambCli, SmallHemisphereRunWritesReceivers) {
                 out, output),
             0)
       << output;
-  EXPECT_NE(output.find("resolution at f_max"), std::string::npos) << output;
-  EXPECT_NE(output.find("r3m: window"), std::string::npos) << output;
-  std::ifstream csv(out / "receivers.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header.rfind(kHeader, 0), 0u) << header;
-  EXPECT_TRUE(fs::exists(out / "lamb_error.csv"));
+  expect_run_outputs(output, out, "resolution at f_max");
   fs::remove_all(out);
 }

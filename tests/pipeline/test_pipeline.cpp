@@ -10,17 +10,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/files.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-int run(const std::string& cmd, std::string& output) {
-  const fs::path log = fs::temp_directory_path() / "roadvib_pipeline_test.log";
-  const int rc = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
-  std::ifstream in(log);
-  output.assign(std::istreambuf_iterator<char>(in), {});
-  return rc;
-}
+int run(const std::string& cmd, std::string& output) { return roadvib::test::run_capture(cmd, output); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../support/input_errors.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/reference/lamb.hpp"
 
@@ -146,14 +147,7 @@ TEST(LambStepResponse, DimensionalScaling) {
 }
 
 TEST(LambStepResponse, BadInputNamesItem) {
-  auto item_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const roadvib::InputError& e) {
-      return e.item();
-    }
-    return std::string("no error");
-  };
+  using roadvib::test::item_of;
   EXPECT_EQ(item_of([] { poisson_ratio({150.0, 200.0, 1900.0}); }), "cp_m_s");  // nu < 0
   EXPECT_EQ(item_of([] { poisson_ratio({-1.0, 300.0, 1900.0}); }), "cs_m_s");
   EXPECT_EQ(item_of([] { poisson_ratio({150.0, 300.0, 0.0}); }), "rho_kg_m3");

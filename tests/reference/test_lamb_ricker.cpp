@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "lamb_ricker.hpp"
+#include "../support/input_errors.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/reference/lamb.hpp"
 
@@ -155,14 +156,7 @@ TEST(LambRicker, RelativeL2Error) {
 }
 
 TEST(LambRicker, BadInputNamesItem) {
-  auto item_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const roadvib::InputError& e) {
-      return e.item();
-    }
-    return std::string("no error");
-  };
+  using roadvib::test::item_of;
   const std::vector<double> t{0.1, 0.2};
   EXPECT_EQ(item_of([&] { lamb_ricker_velocity(kSoil, 8.0, 0.0, kT0, kForce, t); }), "f0_hz");
   EXPECT_EQ(item_of([&] { lamb_ricker_velocity(kSoil, -8.0, kF0, kT0, kForce, t); }), "r_m");

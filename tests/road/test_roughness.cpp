@@ -29,6 +29,21 @@ double variance(const std::vector<double>& z) {
 }
 }  // namespace
 
+namespace {
+
+/// ISO 8608 class `cls`, seed, band n_min..n_max cycle/m, n waves.
+RoughnessSpec spec(char cls, std::uint64_t seed, double n_min, double n_max, int n) {
+  RoughnessSpec s;
+  s.iso_class = cls;
+  s.seed = seed;
+  s.n_min_cycle_m = n_min;
+  s.n_max_cycle_m = n_max;
+  s.n_waves = n;
+  return s;
+}
+
+}  // namespace
+
 TEST(Roughness, ClassMeansAreGeometricMeansOfTheIso8608ClassLimits) {
   // ISO 8608:2016 table: lower/upper limits of G_d(n0) in 1e-6 m^3 for B..G; A's stated mean is 16
   // (upper limit 32), H's is 262144 (lower limit 131072).
@@ -47,12 +62,7 @@ TEST(Roughness, ClassMeansAreGeometricMeansOfTheIso8608ClassLimits) {
 // over each band: the only differences are the midpoint rule of the synthesis and the split of the edge
 // waves, below 2 % with 950 waves (dn = 2e-3 cycle/m, 62 or more waves per octave).
 TEST(Roughness, PeriodogramMatchesGdInOctaveBands) {
-  RoughnessSpec s;
-  s.iso_class = 'C';
-  s.seed = 42;
-  s.n_min_cycle_m = 0.1;
-  s.n_max_cycle_m = 2.0;
-  s.n_waves = 950;
+  const RoughnessSpec s = spec('C', 42, 0.1, 2.0, 950);
   const double dn = (s.n_max_cycle_m - s.n_min_cycle_m) / s.n_waves;  // 2e-3: n_min/dn = 50
   const double X = 2.0 / dn;  // 1000 m: n_i X = 101 + 2 i, one common period
   const int N = 16384;
@@ -83,12 +93,7 @@ TEST(Roughness, PeriodogramMatchesGdInOctaveBands) {
 // Non-commensurate, long profile: the sample variance over 3000 m matches the band integral. Cross terms
 // between waves spaced dn decay as 1/(pi X dn) (X dn = 28), so 3 % covers them and the midpoint rule.
 TEST(Roughness, VarianceOfLongProfileMatchesBandIntegral) {
-  RoughnessSpec s;
-  s.iso_class = 'B';
-  s.seed = 3;
-  s.n_min_cycle_m = 0.05;
-  s.n_max_cycle_m = 2.0;
-  s.n_waves = 200;
+  const RoughnessSpec s = spec('B', 3, 0.05, 2.0, 200);
   auto p = add_roughness(make_flat(), s);
   const auto z = sample(*p, 123.4, 0.05, 60000);
   EXPECT_NEAR(variance(z) / iso8608_band_variance_m2('B', 0.05, 2.0), 1.0, 0.03);

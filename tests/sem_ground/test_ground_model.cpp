@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "roadvib/ground/ricker.hpp"
+#include "small_ground.hpp"
 #include "roadvib/sem/ground_run.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -32,14 +33,8 @@ const auto soil2 = fem::Material::from_speeds("soil_halfspace", 250, 500, 1900, 
 /// A small two-layer model; with the road (asphalt and base), or without it for the time-stepping tests
 /// (the asphalt sets a ~30x smaller explicit step, which these checks of the load and the boundary do not need).
 GroundModelSpec small_spec(bool road = true) {
-  GroundModelSpec s;
-  s.soil = {{1.5, soil1}, {0, soil2}};
-  if (road)
-    s.road = {{0.15, fem::Material::from_moduli("road_asphalt", 5e9, 0.35, 2300, 0, "a")},
-              {0.30, fem::Material::from_moduli("road_base", 3e8, 0.35, 2100, 0, "b")}};
-  s.road_width_m = 3.0, s.road_axis_y_m = 0.0;
+  GroundModelSpec s = test::small_ground_spec(road, 0.0);
   s.x_min_m = -6, s.x_max_m = 6, s.y_min_m = -6, s.y_max_m = 4, s.depth_m = 6;
-  s.size_m = 1.0;
   return s;
 }
 

@@ -11,24 +11,17 @@
 
 #include "roadvib/sem/box_snapshots.hpp"
 #include "roadvib/sem/ground_model.hpp"
+#include "small_ground.hpp"
 
 using namespace roadvib;
 using namespace roadvib::sem;
 
 namespace {
 
-const auto soil1 = fem::Material::from_speeds("soil_layer_1", 130, 260, 1800, 0, "s1");
-const auto soil2 = fem::Material::from_speeds("soil_halfspace", 250, 500, 1900, 0, "s2");
-
 GroundModel small_model(bool road) {
-  GroundModelSpec s;
-  s.soil = {{1.5, soil1}, {0, soil2}};
-  if (road)
-    s.road = {{0.15, fem::Material::from_moduli("road_asphalt", 5e9, 0.35, 2300, 0, "a")},
-              {0.30, fem::Material::from_moduli("road_base", 3e8, 0.35, 2100, 0, "b")}};
-  s.road_width_m = 3.0, s.road_axis_y_m = 0.5;
+  GroundModelSpec s = test::small_ground_spec(road, 0.5);
   s.x_min_m = -3, s.x_max_m = 3, s.y_min_m = -4, s.y_max_m = 4, s.depth_m = 3;
-  s.size_m = 1.0, s.order = 3;
+  s.order = 3;
   return build_ground_model(s);
 }
 

@@ -18,16 +18,7 @@ double g_cam(double xi, double a, double b, double c) {
 }  // namespace
 
 TEST(TandemCam, FlatRoadEqualsPointFollower) {
-  const auto p = tyretest::front_tyre();
-  auto flat = road::make_flat();
-  auto cam = tyre::make_tyre("cam", p, flat, -5, 5), point = tyre::make_tyre("point", p, flat, -5, 5);
-  for (double x : {-4.0, 0.0, 3.3}) {
-    const auto a = cam->evaluate(x, 0.488, 8.33, -0.2), b = point->evaluate(x, 0.488, 8.33, -0.2);
-    EXPECT_NEAR(a.Fz_N, b.Fz_N, 1e-9 * b.Fz_N);
-    EXPECT_NEAR(a.Fx_N, 0.0, 1e-9);
-    EXPECT_NEAR(a.dF_dpos[1][1], b.dF_dpos[1][1], 1e-6);
-    EXPECT_NEAR(a.dF_dvel[1][0], b.dF_dvel[1][0], 1e-6);
-  }
+  const auto cam = tyretest::expect_flat_road_equals_point_follower("cam");
   EXPECT_TRUE(cam->warnings().empty());
   EXPECT_NE(cam->describe().find("c_e 1.8"), std::string::npos) << cam->describe();
   EXPECT_NE(cam->describe().find("l_s 0.16 m"), std::string::npos) << cam->describe();  // 0.8 x 0.20 m

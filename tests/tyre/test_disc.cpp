@@ -10,21 +10,7 @@
 
 using namespace roadvib;
 
-TEST(RigidDisc, FlatRoadEqualsPointFollower) {
-  const auto p = tyretest::front_tyre();
-  auto flat = road::make_flat();
-  auto disc = tyre::make_tyre("disc", p, flat, -5, 5), point = tyre::make_tyre("point", p, flat, -5, 5);
-  for (double x : {-4.0, 0.0, 3.3}) {
-    const auto a = disc->evaluate(x, 0.488, 8.33, -0.2), b = point->evaluate(x, 0.488, 8.33, -0.2);
-    EXPECT_NEAR(a.Fz_N, b.Fz_N, 1e-9 * b.Fz_N);
-    EXPECT_NEAR(a.Fx_N, 0.0, 1e-9);
-    for (int i = 0; i < 2; ++i)
-      for (int j = 0; j < 2; ++j) {
-        EXPECT_NEAR(a.dF_dpos[i][j], b.dF_dpos[i][j], 1e-6);
-        EXPECT_NEAR(a.dF_dvel[i][j], b.dF_dvel[i][j], 1e-6);
-      }
-  }
-}
+TEST(RigidDisc, FlatRoadEqualsPointFollower) { tyretest::expect_flat_road_equals_point_follower("disc"); }
 
 TEST(RigidDisc, ExactStepClosedForm) {
   auto p = tyretest::front_tyre();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "roadvib/road/profiles.hpp"
 #include "roadvib/tyre/tyre_model.hpp"
 
 namespace tyretest {
@@ -42,6 +43,25 @@ inline void expect_jacobian_matches_fd(const roadvib::tyre::TyreModel& m, double
                                           << names[j];
     }
   }
+}
+
+// On a flat road every tyre model is the point follower: the same forces and stiffness/damping entries at
+// three positions, no horizontal force. Returns the model for further checks.
+inline std::shared_ptr<const roadvib::tyre::TyreModel> expect_flat_road_equals_point_follower(const std::string& kind) {
+  const auto p = front_tyre();
+  auto flat = roadvib::road::make_flat();
+  auto m = roadvib::tyre::make_tyre(kind, p, flat, -5, 5), point = roadvib::tyre::make_tyre("point", p, flat, -5, 5);
+  for (double x : {-4.0, 0.0, 3.3}) {
+    const auto a = m->evaluate(x, 0.488, 8.33, -0.2), b = point->evaluate(x, 0.488, 8.33, -0.2);
+    EXPECT_NEAR(a.Fz_N, b.Fz_N, 1e-9 * b.Fz_N) << kind;
+    EXPECT_NEAR(a.Fx_N, 0.0, 1e-9) << kind;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        EXPECT_NEAR(a.dF_dpos[i][j], b.dF_dpos[i][j], 1e-6) << kind;
+        EXPECT_NEAR(a.dF_dvel[i][j], b.dF_dvel[i][j], 1e-6) << kind;
+      }
+  }
+  return m;
 }
 
 }  // namespace tyretest

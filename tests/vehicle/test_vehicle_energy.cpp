@@ -12,10 +12,7 @@
 using namespace roadvib;
 
 TEST(FreeVibration, UndampedTruckConservesEnergy) {
-  vehicle::VehicleCase c;
-  c.tyre = "point";
-  c.road.kind = "flat";
-  c.progress = false;
+  vehicle::VehicleCase c = test::flat_point_case();
   for (const char* n : {"c_susp1_N_s_m", "c_susp2_N_s_m", "c_tyre1_N_s_m", "c_tyre2_N_s_m"}) c.parameters[n] = 0.0;
   auto s = test::prepare(c);
   auto P = [&](const char* n) { return test::param(*s.model, n); };

@@ -13,10 +13,7 @@
 using namespace roadvib;
 
 TEST(Linearisation, TruckModesMatchHandWritten4DofModel) {
-  vehicle::VehicleCase c;
-  c.tyre = "point";
-  c.road.kind = "flat";
-  c.progress = false;
+  vehicle::VehicleCase c = test::flat_point_case();
   auto s = test::prepare(c);
   const auto& m = *s.model;
   auto P = [&](const char* n) { return test::param(m, n); };

@@ -1,4 +1,4 @@
-// Helpers shared by the vehicle tests: build a prepared vehicle from a case, read a parameter.
+// Helpers shared by the vehicle tests: the flat-road case, a prepared vehicle from a case, a parameter.
 #pragma once
 
 #include <memory>
@@ -18,6 +18,16 @@ inline Setup prepare(const vehicle::VehicleCase& c) {
   s.model = models::make_model(c.model);
   s.pv = vehicle::prepare_vehicle(*s.model, c);
   return s;
+}
+
+/// The validation truck with point-follower tyres on a flat road, no progress line: the base of the
+/// analyses' tests (static equilibrium, modes, free vibration).
+inline vehicle::VehicleCase flat_point_case() {
+  vehicle::VehicleCase c;
+  c.tyre = "point";
+  c.road.kind = "flat";
+  c.progress = false;
+  return c;
 }
 
 inline double param(const vehicle::MultibodyModel& m, const char* name) {
