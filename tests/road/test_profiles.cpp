@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "../support/input_errors.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/road/profiles.hpp"
 
@@ -22,15 +23,7 @@ double area(const Profile& p, double a, double b, int n = 200000) {
   return s * h;
 }
 
-template <class F>
-std::string item_of(F&& f) {
-  try {
-    f();
-  } catch (const roadvib::InputError& e) {
-    return e.item();
-  }
-  return "(no InputError)";
-}
+using roadvib::test::item_of;
 }  // namespace
 
 TEST(Profiles, TrapezoidValidationCaseClosedForm) {

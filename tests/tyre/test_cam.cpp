@@ -81,9 +81,5 @@ TEST(TandemCam, ValidityFlagAbove25mm) {
 }
 
 TEST(TandemCam, JacobianMatchesFiniteDifferences) {
-  auto p = tyretest::front_tyre();
-  auto hs = tyre::make_tyre("cam", p, road::make_half_sine(0.0, 0.054, 1.7), -1.0, 3.0);
-  for (double x : {0.3, 0.85, 1.37}) tyretest::expect_jacobian_matches_fd(*hs, x, 0.52, 8.33, 0.2, 1e-5, "half-sine");
-  auto st = tyre::make_tyre("cam", p, road::make_step(1.0, 0.02), 0.0, 2.0);
-  for (double x : {0.9, 0.95, 1.02}) tyretest::expect_jacobian_matches_fd(*st, x, 0.505, 8.33, -0.1, 1e-5, "step");
+  tyretest::expect_jacobian_on_bump_and_step("cam", 0.02, {0.9, 0.95, 1.02});
 }

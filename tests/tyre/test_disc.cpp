@@ -83,9 +83,5 @@ TEST(RigidDisc, BridgesAPotholeOnItsEdges) {
 }
 
 TEST(RigidDisc, JacobianMatchesFiniteDifferences) {
-  auto p = tyretest::front_tyre();
-  auto hs = tyre::make_tyre("disc", p, road::make_half_sine(0.0, 0.054, 1.7), -1.0, 3.0);
-  for (double x : {0.3, 0.85, 1.37}) tyretest::expect_jacobian_matches_fd(*hs, x, 0.52, 8.33, 0.2, 1e-5, "half-sine");
-  auto st = tyre::make_tyre("disc", p, road::make_step(1.0, 0.03), 0.0, 2.0);
-  for (double x : {0.9, 0.95, 0.99}) tyretest::expect_jacobian_matches_fd(*st, x, 0.505, 8.33, -0.1, 1e-5, "step");
+  tyretest::expect_jacobian_on_bump_and_step("disc", 0.03, {0.9, 0.95, 0.99});
 }

@@ -45,6 +45,16 @@ inline void expect_jacobian_matches_fd(const roadvib::tyre::TyreModel& m, double
   }
 }
 
+// The Jacobian of `kind` against finite differences over a half-sine bump and over a step of `step_m`, at
+// the given positions on the step.
+inline void expect_jacobian_on_bump_and_step(const std::string& kind, double step_m, std::initializer_list<double> xs_step) {
+  const auto p = front_tyre();
+  auto hs = roadvib::tyre::make_tyre(kind, p, roadvib::road::make_half_sine(0.0, 0.054, 1.7), -1.0, 3.0);
+  for (double x : {0.3, 0.85, 1.37}) expect_jacobian_matches_fd(*hs, x, 0.52, 8.33, 0.2, 1e-5, kind + " half-sine");
+  auto st = roadvib::tyre::make_tyre(kind, p, roadvib::road::make_step(1.0, step_m), 0.0, 2.0);
+  for (double x : xs_step) expect_jacobian_matches_fd(*st, x, 0.505, 8.33, -0.1, 1e-5, kind + " step");
+}
+
 // On a flat road every tyre model is the point follower: the same forces and stiffness/damping entries at
 // three positions, no horizontal force. Returns the model for further checks.
 inline std::shared_ptr<const roadvib::tyre::TyreModel> expect_flat_road_equals_point_follower(const std::string& kind) {
