@@ -23,6 +23,7 @@
 #include "resolved_case.hpp"
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/program.hpp"
 #include "roadvib/common/plot.hpp"
 #include "sensitivity_plan.hpp"
 
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
+  return guarded("sensitivity", [&] {
     RunCase base = cli.load();
     if (base.has("vehicle.contact_forces_csv"))
       case_error(base, "vehicle.contact_forces_csv", "sensitivity runs the vehicle step of every scenario (validation only)");
@@ -280,11 +281,5 @@ int main(int argc, char** argv) {
     std::printf("total %.1f s (cpu %.1f s), peak memory %.0f MB. Wrote %s, ppv_vs_distance.png, summary.json, resolved_case.toml\n",
                 total_s, total_cpu, total_mb, dir->final_path("ppv_vs_distance.csv").c_str());
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "sensitivity: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sensitivity: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -24,6 +24,7 @@
 #include "pipeline_run.hpp"
 #include "resolved_case.hpp"
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/program.hpp"
 
 using namespace roadvib;
 using namespace roadvib::pipeline;
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
+  return guarded("validation", [&] {
     RunCase rc = cli.load();
     rc.set_default("ground.fmax_hz", 15.0);  // the quick default (ground_response's own default is the paper's 50 Hz)
     if (rc.sensitivity.scenarios || rc.sensitivity.sweep_speeds_km_h)
@@ -98,11 +99,5 @@ int main(int argc, char** argv) {
                 "post/velocity_d8m.png (Fig. 6), post/ppv_vs_distance.png (Fig. 7); ParaView: ground/surface.pvd\n",
                 r.seconds(), r.peak_memory_mb(), dir->final_path("summary.json").c_str());
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "validation: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "validation: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }
