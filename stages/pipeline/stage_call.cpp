@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
+#include <malloc.h>
 #include <mutex>
 #include <sys/resource.h>
 #include <thread>
@@ -73,6 +74,11 @@ StageRun call_stage(const std::string& name, const std::filesystem::path& log, c
                     const std::function<void()>& body) {
   StageRun r;
   r.name = name;
+  // glibc raises its mmap threshold when a large block is freed, so after one stage freed its arrays the
+  // next stage's large arrays would come from the heap instead of mappings of their own (as in a process of
+  // its own), which the quick validation run measured as slower stepping. A fixed threshold (glibc's
+  // initial 128 KiB) keeps each stage's large arrays in their own mappings.
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   const double hwm0 = peak_rss_mb();
   r.peak_is_growth = !reset_peak_rss();
   const double cpu0 = cpu_seconds();
