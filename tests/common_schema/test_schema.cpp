@@ -11,6 +11,7 @@
 #include <optional>
 #include <unistd.h>
 
+#include "../support/input_errors.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/program.hpp"
 #include "roadvib/common/schema.hpp"
@@ -35,10 +36,10 @@ struct Case {
 void bind(Schema& s, Case& c) {
   s.add("speed_kmh", c.speed_kmh, "speed, km/h", "speed_km_h");
   s.add("order", c.order, "order");
-  s.add("tyre", c.tyre, "tyre model");
+  s.add("tyre", c.tyre, "tyre model", "vehicle.tyre");
   s.add("viscous_springs", c.springs, "springs");
   s.add("x0_m", c.x0_m, "start, m");
-  s.add("seed", c.seed, "seed");
+  s.add("seed", c.seed, "seed", "mesh.seed");
   s.add("depths_m", c.depths_m, "depths, m");
   s.add("names", c.names, "names");
   s.add("out", c.tyre, "not in the whole-run case", "-");
@@ -49,16 +50,6 @@ fs::path write(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".toml");
   std::ofstream(p) << text;
   return p;
-}
-
-InputError error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError("", "");
 }
 
 }  // namespace
@@ -118,22 +109,22 @@ TEST(Schema, ErrorsNameFileLineAndKey) {
   Case c;
   Schema s("prog", "ground");
   bind(s, c);
-  auto e = error_of([&] { s.apply_toml(write("schema_e1", "order = 2\nspeed = 4\n").string()); });
+  auto e = test::input_error([&] { s.apply_toml(write("schema_e1", "order = 2\nspeed = 4\n").string()); });
   EXPECT_EQ(e.item(), "speed");
   EXPECT_EQ(e.line(), 2);
   EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos);
-  e = error_of([&] { s.apply_toml(write("schema_e2", "\norder = 2.5\n").string()); });
+  e = test::input_error([&] { s.apply_toml(write("schema_e2", "\norder = 2.5\n").string()); });
   EXPECT_EQ(e.item(), "order");
   EXPECT_EQ(e.line(), 2);
-  e = error_of([&] { s.apply_toml(write("schema_e3", "depths_m = [1.0, \"x\"]\n").string()); });
+  e = test::input_error([&] { s.apply_toml(write("schema_e3", "depths_m = [1.0, \"x\"]\n").string()); });
   EXPECT_EQ(e.item(), "depths_m[1]");
-  e = error_of([&] { s.apply_toml(write("schema_e4", "speed_kmh = nan\n").string()); });
+  e = test::input_error([&] { s.apply_toml(write("schema_e4", "speed_kmh = nan\n").string()); });
   EXPECT_EQ(e.item(), "speed_kmh");
-  e = error_of([&] { s.set_text("speed_kmh", "inf", "--speed-kmh"); });
+  e = test::input_error([&] { s.set_text("speed_kmh", "inf", "--speed-kmh"); });
   EXPECT_EQ(e.item(), "--speed-kmh");
-  e = error_of([&] { s.set_text("seed", "-1", "--seed"); });
+  e = test::input_error([&] { s.set_text("seed", "-1", "--seed"); });
   EXPECT_EQ(e.item(), "--seed");
-  e = error_of([&] { s.set_text("order", "4x", "--order"); });
+  e = test::input_error([&] { s.set_text("order", "4x", "--order"); });
   EXPECT_EQ(e.item(), "--order");
   for (const char* n : {"schema_e1", "schema_e2", "schema_e3", "schema_e4"})
     fs::remove(fs::temp_directory_path() / (std::string(n) + "_" + std::to_string(::getpid()) + ".toml"));
@@ -144,7 +135,7 @@ TEST(Schema, TableFileReadsItsTableOnly) {
   Schema s("mesher", "mesh");
   bind(s, c);
   const auto f = write("schema_table", "[vehicle]\nanything = 1\n[mesh]\norder = 2\nradius = 3\n");
-  const auto e = error_of([&] { s.apply_toml(f.string(), "mesh"); });
+  const auto e = test::input_error([&] { s.apply_toml(f.string(), "mesh"); });
   EXPECT_EQ(e.item(), "mesh.radius");
   EXPECT_EQ(e.line(), 5);
   EXPECT_EQ(s.to_toml("mesh").rfind("[mesh]\n", 0), 0u);
@@ -158,6 +149,8 @@ TEST(Schema, WholeRunPlacesAndTheEquivalentCommand) {
   EXPECT_EQ(s.find("speed_kmh")->case_id, "speed_km_h");
   EXPECT_EQ(s.find("order")->case_id, "ground.order");
   EXPECT_EQ(s.find("out")->case_id, "");
+  EXPECT_EQ(s.find("tyre")->case_id, "vehicle.tyre");
+  EXPECT_EQ(s.find("seed")->case_id, "mesh.seed");
   EXPECT_EQ(s.find_case_id("ground.order")->key, "order");
   EXPECT_EQ(s.find("order")->default_text, "4");
   s.set("order", Value(std::int64_t(6)), "case.toml:3");

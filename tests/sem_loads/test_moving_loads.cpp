@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <string>
 
+#include "../support/input_errors.hpp"
 #include "load_boxes.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/sem/moving_load.hpp"
@@ -39,16 +40,7 @@ Sums sums(const ElasticBox& box, const MovingTyreLoads& loads, double t) {
   return s;
 }
 
-template <class F>
-InputError input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError("", "");
-}
+using roadvib::test::input_error;
 
 }  // namespace
 
