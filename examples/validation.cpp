@@ -79,8 +79,12 @@ int main(int argc, char** argv) {
     secs["cpu_total"] = r.cpu_seconds();
     s["seconds"] = secs;
     s["peak_memory_mb"] = mem;
-    s["peak_memory_note"] = "the stages run in one process: each stage's own peak resident size (the kernel's "
-                            "high-water mark reset before it); total: the largest";
+    bool growth = false;
+    for (const auto& st : r.stages) growth = growth || st.peak_is_growth;
+    s["peak_memory_note"] = growth ? "the stages run in one process and the kernel refused to reset the high-water mark: "
+                                     "each stage's growth of the process's peak resident size; total: the largest"
+                                   : "the stages run in one process: each stage's own peak resident size (the kernel's "
+                                     "high-water mark reset before it); total: the largest";
     s["warnings"] = r.warnings;
     std::ofstream(dir->file("summary.json")) << s.dump(2) << "\n";
     std::ofstream(dir->file("resolved_case.toml")) << resolved.toml;
