@@ -420,31 +420,37 @@ void Schema::apply_toml(const std::string& path, const std::string& table) {
       e.origin = fmt::format("{}:{}", path, line);
       continue;
     }
-    std::optional<Value> v;
-    switch (info->type) {
-      case KeyType::number:
-        if (node.is_number()) v = *node.value<double>();
-        break;
-      case KeyType::integer:
-        if (auto x = node.as_integer()) v = std::int64_t(x->get());
-        break;
-      case KeyType::text:
-        if (auto x = node.value_exact<std::string>()) v = *x;
-        break;
-      case KeyType::boolean:
-        if (auto x = node.value_exact<bool>()) v = *x;
-        break;
-    }
-    if (!v) throw InputError(item, std::string("expected ") + type_word(info->type), path, node_line(node));
-    if (auto* d = std::get_if<double>(&*v); d && !std::isfinite(*d))
-      throw InputError(item, "expected a finite number", path, node_line(node));
+    const Value v = read_toml_value(&node, info->type, item, path);
     try {
-      e.set(*v, item);
+      e.set(v, item);
     } catch (const InputError& err) {
       throw InputError(item, err.what(), path, node_line(node));
     }
     e.origin = fmt::format("{}:{}", path, line);
   }
+}
+
+Value read_toml_value(const void* node, KeyType t, const std::string& item, const std::string& file) {
+  const auto& n = *static_cast<const toml::node*>(node);
+  std::optional<Value> v;
+  switch (t) {
+    case KeyType::number:
+      if (n.is_number()) v = *n.value<double>();
+      break;
+    case KeyType::integer:
+      if (auto x = n.as_integer()) v = std::int64_t(x->get());
+      break;
+    case KeyType::text:
+      if (auto x = n.value_exact<std::string>()) v = *x;
+      break;
+    case KeyType::boolean:
+      if (auto x = n.value_exact<bool>()) v = *x;
+      break;
+  }
+  if (!v) throw InputError(item, std::string("expected ") + type_word(t), file, node_line(n));
+  if (auto* d = std::get_if<double>(&*v); d && !std::isfinite(*d))
+    throw InputError(item, "expected a finite number", file, node_line(n));
+  return *v;
 }
 
 void Schema::set(const std::string& key, const Value& v, const std::string& origin) {

@@ -14,6 +14,7 @@
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/output_dir.hpp"
+#include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/resolution.hpp"
 #include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/contact_forces.hpp"
@@ -62,27 +63,13 @@ std::vector<ground::Layer> road_materials(const std::vector<LayerSpec>& layers) 
   return out;
 }
 
-std::string resolved_toml(const GroundCase& c) {
-  GroundCase copy = c;
-  Schema s("ground_response", "ground");
-  ground_schema(s, copy);
-  return s.to_toml();
-}
 
 }  // namespace
 
 std::vector<double> parse_distances(const std::string& text, const std::string& item) {
   std::vector<double> dist;
-  std::vector<std::string> f;
-  std::string cur;
   const char sep = text.find(':') != std::string::npos ? ':' : ',';
-  for (char ch : text + sep)
-    if (ch == sep) {
-      if (!cur.empty()) f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += ch;
-    }
+  const auto f = ground::split(text, sep, true);
   if (sep == ':') {
     require(f.size() == 2, item, "a range reads FIRST:LAST (every metre)");
     const double a = parse_number(f[0], item), b = parse_number(f[1], item);
@@ -259,7 +246,8 @@ void run_ground_stage(const GroundCase& c) {
     }
     {
       std::ofstream f(dir.file("case.toml"));
-      f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n" << resolved_toml(c);
+      f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n"
+        << resolved_case_toml("ground_response", "ground", ground_schema, c);
     }
     nlohmann::json j;
     j["representative_data"] = true;

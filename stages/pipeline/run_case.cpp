@@ -57,37 +57,9 @@ std::vector<std::string> keys_of(const std::string& section) {
                    "unknown key " + where + (best.empty() ? "" : " (did you mean '" + best + "'?)"), file, line);
 }
 
-const char* type_name(ValueType t) {
-  switch (t) {
-    case ValueType::number: return "a number";
-    case ValueType::integer: return "an integer";
-    case ValueType::text: return "a string";
-    case ValueType::boolean: return "true or false";
-  }
-  return "?";
-}
-
 /// Reads a node as the setting's type; throws with file:line for a wrong type or a non-finite number.
 Value read_value(const Setting& s, const toml::node& n, const std::string& item, const std::string& file) {
-  std::optional<Value> v;
-  switch (s.type) {
-    case ValueType::number:
-      if (n.is_number()) v = *n.value<double>();
-      break;
-    case ValueType::integer:
-      if (auto x = n.as_integer()) v = std::int64_t(x->get());
-      break;
-    case ValueType::text:
-      if (auto x = n.value_exact<std::string>()) v = *x;
-      break;
-    case ValueType::boolean:
-      if (auto x = n.value_exact<bool>()) v = *x;
-      break;
-  }
-  if (!v) throw InputError(item, std::string("expected ") + type_name(s.type), file, line_of(n));
-  if (auto* d = std::get_if<double>(&*v); d && !std::isfinite(*d))
-    throw InputError(item, "expected a finite number", file, line_of(n));
-  return *v;
+  return read_toml_value(&n, s.type, item, file);
 }
 
 double number_of(const toml::node& n, const std::string& item, const std::string& file, bool allow_inf = false) {

@@ -93,12 +93,6 @@ void plot_receiver(const std::filesystem::path& png, const PostResult& r, const 
   plot_png(png, "receiver " + rr.name + " (free field)", {th, sp});
 }
 
-std::string resolved_toml(const PostCase& c) {
-  PostCase copy = c;
-  Schema s("postprocess", "post");
-  post_schema(s, copy);
-  return s.to_toml();
-}
 
 }  // namespace
 
@@ -129,7 +123,8 @@ void run_post_stage(const PostCase& c) {
     write_csv(out.file("velocity_filtered.csv"), vel);
     write_csv(out.file("spectra.csv"), spec);
     write_csv(out.file("third_octave.csv"), oct);
-    std::ofstream(out.file("resolved_case.toml")) << "# roadvib postprocess: the resolved case\n" << resolved_toml(c);
+    std::ofstream(out.file("resolved_case.toml")) << "# roadvib postprocess: the resolved case\n"
+                                                  << resolved_case_toml("postprocess", "post", post_schema, c);
     plot_ppv(out.file("ppv_vs_distance.png"), r);
     // The receiver nearest to 8 m (the paper's Fig. 6), else the first.
     const ReceiverResult* show = &r.receivers.front();

@@ -74,12 +74,9 @@ void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& ori
   OutputDir out(c.out);
   vehicle::VehicleReport rep{*model, vc, prepared, result, lin};
   vehicle::write_vehicle_outputs(out, rep);
-  VehicleStageCase copy = c;
-  Schema s("truck_over_bump", "vehicle");
-  vehicle_schema(s, copy);
   std::ofstream(out.file("resolved_case.toml"))
       << "# roadvib " << ROADVIB_VERSION << " truck_over_bump: the resolved case (every default filled in)\n"
-      << s.to_toml();
+      << resolved_case_toml("truck_over_bump", "vehicle", vehicle_schema, c);
   out.commit();
   std::printf("%s", vehicle::vehicle_summary_text(rep).c_str());
   std::printf("wrote %s (+ body_motion.csv, parameters.csv, modes.csv, vehicle_summary.json, resolved_case.toml, "

@@ -133,6 +133,19 @@ std::string exact(double v);
 std::string toml_value(const Value& v);
 /// A value in command-line form.
 std::string value_text(const Value& v);
+/// A scalar TOML node (a const toml::node*) as a value of type `t`: InputError(item, ..., file, line) for a
+/// wrong type or a non-finite number.
+Value read_toml_value(const void* node, KeyType t, const std::string& item, const std::string& file);
+
+/// The case of `bind`'s stage as its resolved TOML (every key, defaults filled in), from a copy of `c`.
+template <class Case>
+std::string resolved_case_toml(const std::string& stage, const std::string& section, void (*bind)(Schema&, Case&),
+                               Case c) {
+  Schema s(stage, section);
+  bind(s, c);
+  return s.to_toml();
+}
+
 /// Parses a finite number (or, with allow_inf, "inf"); throws InputError(item, ...) otherwise.
 double parse_number(const std::string& text, const std::string& item, bool allow_inf = false);
 
