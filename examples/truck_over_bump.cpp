@@ -1,6 +1,6 @@
 // truck_over_bump: the vehicle step of roadvib (paper section 2). A generated multibody model of the
 // truck rolls at constant speed over a road obstacle; the output is the tyre-road contact force history
-// of every axle (static plus dynamic part), the input of the ground step.
+// of every wheel and every axle (static plus dynamic part), the input of the ground step.
 //
 // Sample run (the validation case: the half-truck at 30 km/h over the 1.7 m x 54 mm plateau):
 //
@@ -29,8 +29,10 @@ int main(int argc, char** argv) {
   return stage_main(
       "truck_over_bump",
       "roadvib truck_over_bump: a vehicle crossing a road obstacle at constant speed (vehicle step).\n"
-      "Writes DIR/contact_forces.csv (t_s, then per axle x_axle{i}_m, F_static_axle{i}_N, F_dynamic_axle{i}_N, "
-      "F_axle{i}_N), body motions, parameters, modes and a PNG plot.",
+      "Writes DIR/contact_forces.csv (t_s; per axle x_axle{i}_m, F_static_axle{i}_N, F_dynamic_axle{i}_N, "
+      "F_axle{i}_N, Fx_axle{i}_N, contact_axle{i}; per wheel x_wheel{j}_m, y_wheel{j}_m, F_static_wheel{j}_N, "
+      "F_dynamic_wheel{j}_N, F_wheel{j}_N, Fx_wheel{j}_N, contact_wheel{j}), body motions, parameters, modes and a "
+      "PNG plot.",
       argc, argv, schema,
       [&](CLI::App& app) {
         app.add_flag("--list-params", list_params, "list the model's parameters with defaults, units and status, then exit");

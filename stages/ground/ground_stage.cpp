@@ -109,7 +109,7 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("road_axis_y_m", c.road_axis, "y of the road axis (the truck's axis is y = 0), m (representative)", "road.axis_y_m");
   s.add("patch_length_m", c.patch_l, "tyre contact patch along x, per wheel, m (representative)", "vehicle.patch_length_m");
   s.add("patch_width_m", c.patch_w, "tyre contact patch along y, per wheel, m (representative)", "vehicle.patch_width_m");
-  s.add("track_width_m", c.track, "wheel centre to wheel centre, m (representative)", "vehicle.track_width_m");
+  s.add("track_width_m", c.track, "wheel centre to wheel centre, m (representative)", "-");
   s.add("x_shift_m", c.x_shift, "box x = force-file x + x_shift_m (the box's x = 0 is the obstacle)");
   s.add("order", c.order, "spectral-element order");
   s.add("points_per_wavelength", c.ppw, "GLL intervals per shear wavelength at f_max");

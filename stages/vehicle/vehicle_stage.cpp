@@ -44,6 +44,10 @@ void vehicle_schema(Schema& s, VehicleStageCase& c) {
   s.add("contact_length_m", vc.contact_length_m, "tyre contact patch length, m (representative)");
   s.add("cam_exponent", vc.cam_exponent, "elliptical cam exponent c_e (Schmeitz: 1.8)");
   s.add("cam_ls_m", vc.cam_ls_m, "tandem cam spacing, m (default 0.8 x contact length)");
+  s.add("track_width_m", vc.track_width_m,
+        "planar models: wheel centre to wheel centre, m (default 2; representative); each tyre of a planar model "
+        "stands for two wheels at -+track/2. A 3D model's wheels have their own y: giving it is an error",
+        "vehicle.track_width_m");
   s.add_table("parameters", "--param", vc.parameters, "set a model parameter");
 }
 

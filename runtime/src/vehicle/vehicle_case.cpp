@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/vehicle/wheel_layout.hpp"
 
 namespace roadvib::vehicle {
 
@@ -80,22 +81,9 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
   const road::ProfilePtr base = road::make_profile(spec);
   const double v = c.speed_kmh / 3.6;
 
-  // Axle positions at t = 0 from the wheel-centre points at the design configuration.
-  std::vector<double> x_axle;
-  {
-    const int na = model.n_all();
-    std::vector<double> q(na, 0.0), qd(na, 0.0), qdd(na, 0.0), jac(3 * na), dv(3 * std::max(1, model.n_free()));
-    model.imposed(0.0, q.data() + model.n_free(), qd.data() + model.n_free(), qdd.data() + model.n_free());
-    for (const auto& fe : model.force_elements()) {
-      if (fe.type != "tyre") continue;
-      PointKinematics k;
-      k.jac = jac.data();
-      k.dvel_dq = dv.data();
-      model.point(fe.point_a, 0.0, q.data(), qd.data(), k);
-      x_axle.push_back(k.pos[0]);
-    }
-  }
-  if (x_axle.empty()) throw InputError("--model", fmt::format("model '{}' declares no tyre", model.name()));
+  // Wheels and axles from the wheel-centre points at the design configuration.
+  pv.run.wheels = wheel_layout(model, c.track_width_m);
+  const std::vector<double>& x_axle = pv.run.wheels.tyre_x_m;
   const double x_front = *std::max_element(x_axle.begin(), x_axle.end());
   const double x_rear = *std::min_element(x_axle.begin(), x_axle.end());
   const double R0 = model.parameter_index("R0_m") >= 0 ? param(model, "R0_m") : 0.5;
@@ -123,8 +111,9 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
   } else {
     pv.profile = base;
   }
-  auto profile = pv.profile;
-  auto make = [&](const ForceElementInfo& fe, int) -> std::shared_ptr<const tyre::TyreModel> {
+  pv.tyre_profiles.assign(x_axle.size(), pv.profile);
+  auto make = [&](const ForceElementInfo& fe, int tyre_index) -> std::shared_ptr<const tyre::TyreModel> {
+    const auto& profile = pv.tyre_profiles[static_cast<std::size_t>(tyre_index)];
     tyre::TyreParams tp;
     tp.k_N_m = fe.stiffness_param >= 0 ? values[fe.stiffness_param] : 0.0;
     tp.c_N_s_m = fe.damping_param >= 0 ? values[fe.damping_param] : 0.0;

@@ -55,8 +55,20 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   j["rho_inf"] = r.prepared.run.integrator.rho_inf;
   j["static_load_N"] = r.result.static_load_N;
   j["peak_dynamic_force_N"] = r.result.peak_dynamic_N;
+  const WheelLayout& L = r.result.wheels;
+  j["planar_model"] = L.planar;
+  if (L.planar) j["track_width_m"] = L.track_width_m;
+  auto wheels = nlohmann::ordered_json::array();
+  for (std::size_t w = 0; w < L.wheels.size(); ++w)
+    wheels.push_back({{"wheel", w + 1},
+                      {"axle", L.wheels[w].axle + 1},
+                      {"y_m", L.wheels[w].y_m},
+                      {"static_load_N", r.result.static_wheel_N[w]},
+                      {"peak_dynamic_force_N", r.result.peak_dynamic_wheel_N[w]}});
+  j["wheels"] = wheels;
   auto lo = nlohmann::ordered_json::array();
-  for (const auto& l : r.result.lift_offs) lo.push_back({{"axle", l.axle}, {"t_begin_s", l.t_begin_s}, {"t_end_s", l.t_end_s}});
+  for (const auto& l : r.result.lift_offs)
+    lo.push_back({{"axle", l.axle}, {"wheels", l.wheels}, {"t_begin_s", l.t_begin_s}, {"t_end_s", l.t_end_s}});
   j["lift_off"] = lo;
   auto modes = nlohmann::ordered_json::array();
   for (const auto& m : r.lin.modes)
@@ -72,22 +84,30 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   j["seconds"] = r.result.wall_s;
   std::ofstream(out.file("vehicle_summary.json")) << j.dump(2) << '\n';
 
-  // Plot: total and dynamic force per axle, and the road under the front axle.
+  // Plot: total and dynamic force per axle (3D models: per wheel), and the road under each.
   const auto& c = r.result.contact;
   const auto& t = c.data[0];
-  const int naxle = static_cast<int>(r.result.static_load_N.size());
-  PlotPanel total{"Contact force per axle (static + dynamic)", "time (s)", "force (kN)", {}};
+  const bool per_wheel = !L.planar;
+  const int n = per_wheel ? static_cast<int>(L.wheels.size()) : L.n_axles;
+  const char* unit = per_wheel ? "wheel" : "axle";
+  PlotPanel total{fmt::format("Contact force per {} (static + dynamic)", unit), "time (s)", "force (kN)", {}};
   PlotPanel dyn{"Dynamic part of the contact force", "time (s)", "dynamic force (kN)", {}};
-  PlotPanel road{"Road height under each axle", "time (s)", "road height (mm)", {}};
-  for (int i = 1; i <= naxle; ++i) {
-    const auto& F = c.data[c.column(fmt::format("F_axle{}_N", i))];
-    const auto& Fd = c.data[c.column(fmt::format("F_dynamic_axle{}_N", i))];
-    const auto& x = c.data[c.column(fmt::format("x_axle{}_m", i))];
-    PlotSeries a{fmt::format("axle {}", i), t, {}}, b = a, h = a;
+  PlotPanel road{fmt::format("Road height under each {}", unit), "time (s)", "road height (mm)", {}};
+  for (int i = 1; i <= n; ++i) {
+    const auto& F = c.data[c.column(fmt::format("F_{}{}_N", unit, i))];
+    const auto& Fd = c.data[c.column(fmt::format("F_dynamic_{}{}_N", unit, i))];
+    const auto& x = c.data[c.column(fmt::format("x_{}{}_m", unit, i))];
+    int tyre = per_wheel ? L.wheels[i - 1].tyre : 0;
+    if (!per_wheel)
+      while (L.tyre_axle[tyre] != i - 1) ++tyre;
+    const road::Profile& under = *r.prepared.tyre_profiles[tyre];
+    const std::string label = per_wheel ? fmt::format("wheel {} (y {:+.2f} m)", i, L.wheels[i - 1].y_m)
+                                        : fmt::format("axle {}", i);
+    PlotSeries a{label, t, {}}, b = a, h = a;
     for (std::size_t k = 0; k < t.size(); ++k) {
       a.y.push_back(F[k] / 1e3);
       b.y.push_back(Fd[k] / 1e3);
-      h.y.push_back(1e3 * r.prepared.profile->height_m(x[k]));
+      h.y.push_back(1e3 * under.height_m(x[k]));
     }
     total.series.push_back(std::move(a));
     dyn.series.push_back(std::move(b));
@@ -105,12 +125,25 @@ std::string vehicle_summary_text(const VehicleReport& r) {
   for (std::size_t i = 0; i < r.result.static_load_N.size(); ++i)
     s += fmt::format("axle {}: static load {:.1f} kN, peak dynamic force {:.2f} kN\n", i + 1,
                      r.result.static_load_N[i] / 1e3, r.result.peak_dynamic_N[i] / 1e3);
+  const WheelLayout& L = r.result.wheels;
+  if (L.planar)
+    s += fmt::format("planar model: each tyre stands for two wheels at y = -+{:g} m (track {:g} m), half its force "
+                     "each\n", 0.5 * L.track_width_m, L.track_width_m);
+  else
+    for (std::size_t w = 0; w < L.wheels.size(); ++w)
+      s += fmt::format("wheel {} (axle {}, y = {:+.3f} m): static load {:.1f} kN, peak dynamic force {:.2f} kN\n", w + 1,
+                       L.wheels[w].axle + 1, L.wheels[w].y_m, r.result.static_wheel_N[w] / 1e3,
+                       r.result.peak_dynamic_wheel_N[w] / 1e3);
   s += "modes (linearised at static equilibrium):\n";
   for (const auto& m : r.lin.modes)
     s += fmt::format("  {:7.3f} Hz undamped, {:7.3f} Hz damped, damping ratio {:.3f}  ({})\n", m.f_undamped_hz,
                      m.f_damped_hz, m.damping_ratio, m.dominant);
-  for (const auto& l : r.result.lift_offs)
-    s += fmt::format("LIFT-OFF axle {} from {:.4f} s to {:.4f} s\n", l.axle, l.t_begin_s, l.t_end_s);
+  for (const auto& l : r.result.lift_offs) {
+    std::string w;
+    for (int k : l.wheels) w += fmt::format("{}{}", w.empty() ? "" : ", ", k);
+    s += fmt::format("LIFT-OFF axle {} (wheel{} {}) from {:.4f} s to {:.4f} s\n", l.axle, l.wheels.size() > 1 ? "s" : "",
+                     w, l.t_begin_s, l.t_end_s);
+  }
   s += fmt::format("{} steps of {:g} s, {} Newton iterations, {} Jacobians, {:.3f} s wall\n", r.result.steps,
                    r.prepared.run.integrator.dt_s, r.result.newton_iterations, r.result.jacobians, r.result.wall_s);
   if (!r.prepared.representative.empty()) {

@@ -16,7 +16,7 @@ VehicleSystem::VehicleSystem(MultibodyModel& model, const TyreFactory& make_tyre
   dr_dqd_.setZero(nf_, nf_);
   dr_dqdd_.setZero(nf_, nf_);
   acc_.reset(na_, nf_);
-  int axle = 0;
+  int tyre_index = 0;
   for (const auto& fe : model.force_elements()) {
     if (fe.type == "spring_damper") {
       auto s = std::make_unique<SpringDamper>(std::string(fe.name), model, fe.point_a, fe.point_b, fe.stiffness_param,
@@ -24,7 +24,7 @@ VehicleSystem::VehicleSystem(MultibodyModel& model, const TyreFactory& make_tyre
       springs_.push_back(s.get());
       elements_.push_back(std::move(s));
     } else if (fe.type == "tyre") {
-      auto t = std::make_unique<TyreElement>(std::string(fe.name), model, fe.point_a, make_tyre(fe, axle++));
+      auto t = std::make_unique<TyreElement>(std::string(fe.name), model, fe.point_a, make_tyre(fe, tyre_index++));
       tyres_.push_back(t.get());
       elements_.push_back(std::move(t));
     } else if (fe.type == "user") {

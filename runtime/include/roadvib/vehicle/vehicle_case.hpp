@@ -29,6 +29,7 @@ struct VehicleCase {
   double contact_length_m = 0.20;             // tyre contact patch length (representative), cam model
   double cam_exponent = 1.8;                  // c_e of the elliptical cam (Schmeitz)
   std::optional<double> cam_ls_m;             // tandem cam spacing (default 0.8 x contact length)
+  std::optional<double> track_width_m;        // planar models: wheel centre to wheel centre (default 2 m)
   bool progress = true;
 };
 
@@ -37,7 +38,8 @@ using ItemOrigin = std::map<std::string, std::string>;
 
 /// A ready-to-run vehicle step.
 struct PreparedVehicle {
-  std::shared_ptr<const road::Profile> profile;
+  std::shared_ptr<const road::Profile> profile;  // the road as described (obstacle and roughness)
+  std::vector<std::shared_ptr<const road::Profile>> tyre_profiles;  // the road under each tyre
   std::unique_ptr<VehicleSystem> system;
   RunOptions run;
   std::vector<std::string> representative;  // names of parameters left at representative defaults

@@ -21,8 +21,8 @@ struct Evaluation {
   double force_scale = 0;            // |Q_free|_inf: scale for convergence tolerances, N
 };
 
-/// Builds the tyre contact model for a declared tyre element (index = axle - 1).
-using TyreFactory = std::function<std::shared_ptr<const tyre::TyreModel>(const ForceElementInfo&, int axle_index)>;
+/// Builds the tyre contact model for a declared tyre element (tyre_index: declaration order among the tyres).
+using TyreFactory = std::function<std::shared_ptr<const tyre::TyreModel>(const ForceElementInfo&, int tyre_index)>;
 
 class VehicleSystem {
  public:
