@@ -63,6 +63,7 @@ Table read_csv(const std::filesystem::path& path) {
     if (!header) {
       t.columns = fields;
       t.data.assign(fields.size(), {});
+      t.header_line = lineno;
       header = true;
       continue;
     }

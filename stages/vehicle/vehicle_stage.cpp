@@ -28,7 +28,15 @@ void vehicle_schema(Schema& s, VehicleStageCase& c) {
   s.add("flat_m", vc.road.flat_m, "trapezoid: flat top length, m", "obstacle.flat_m");
   s.add("ramp_down_m", vc.road.ramp_down_m, "trapezoid: falling ramp length, m", "obstacle.ramp_down_m");
   s.add("x_start_m", vc.road.x_start_m, "where the obstacle starts, m", "obstacle.x_start_m");
-  s.add("profile_csv", vc.road.csv_path, "obstacle csv: file with columns x_m,z_m", "obstacle.profile_csv");
+  s.add("profile_csv", vc.road.csv_path,
+        "obstacle csv: file with columns x_m,z_m (every wheel) or x_m,z_left_m,z_right_m (wheels with y > 0, y < 0)",
+        "obstacle.profile_csv");
+  s.add("obstacle_y_from_m", vc.road.y_from_m,
+        "lateral extent of the obstacle, from (vehicle frame, y to the left, 0 on the centre line): a wheel whose "
+        "centre has y in [from, to] gets the obstacle, any other a flat road, m (default: the whole width)",
+        "obstacle.y_from_m");
+  s.add("obstacle_y_to_m", vc.road.y_to_m, "lateral extent of the obstacle, to, m (default: the whole width)",
+        "obstacle.y_to_m");
   s.add("roughness_class", c.roughness_class, "add ISO 8608 roughness of class A..H (class means) to the obstacle",
         "obstacle.roughness_class");
   s.add("roughness_seed", c.roughness_seed, "seed of the roughness phases (default 1)", "obstacle.roughness_seed");
@@ -36,6 +44,10 @@ void vehicle_schema(Schema& s, VehicleStageCase& c) {
         "obstacle.roughness_n_min_cycle_m");
   s.add("roughness_n_max_cycle_m", c.roughness.n_max_cycle_m, "highest spatial frequency of the roughness, cycle/m",
         "obstacle.roughness_n_max_cycle_m");
+  s.add("roughness_tracks", c.roughness_tracks,
+        "roughness tracks: auto (one for planar models, two for 3D), one (the same under every wheel) or two "
+        "(left and right tracks, isotropic coherence)",
+        "obstacle.roughness_tracks");
   s.add("duration_s", vc.duration_s, "simulated time, s (default: until the last axle is settle_s past the obstacle)");
   s.add("settle_s", vc.settle_s, "time after the last axle leaves the obstacle, s");
   s.add("dt_s", vc.dt_s, "integration step, s");

@@ -18,6 +18,9 @@ struct VehicleStageCase {
   std::string roughness_class;          // ISO 8608 class A..H ("": no roughness)
   std::optional<double> roughness_seed;  // default 1
   road::RoughnessSpec roughness;        // band 0.011 .. 2.83 cycle/m
+  // Roughness tracks: "auto" (one for a planar model, two for a 3D one), "one" (the same under every wheel) or
+  // "two" (left and right tracks with the isotropic coherence); road::roughness_tracks_from resolves it.
+  std::string roughness_tracks = "auto";
 };
 
 /// Binds every key of the vehicle stage to `c`.

@@ -12,6 +12,7 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> data;  // data[c][row]
   std::vector<int> row_lines;             // source line of each row (read_csv only; empty otherwise)
+  int header_line = 0;                    // source line of the header (read_csv only; 0 otherwise)
   std::size_t rows() const { return data.empty() ? 0 : data[0].size(); }
   /// Source line of row r, 0 when unknown.
   int line_of(std::size_t r) const { return r < row_lines.size() ? row_lines[r] : 0; }

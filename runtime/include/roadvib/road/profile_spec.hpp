@@ -21,9 +21,16 @@ struct ProfileSpec {
   std::string pothole_shape = "ramps";  // ramps | cosine
   std::string csv_path;               // kind csv
   std::optional<RoughnessSpec> roughness;  // ISO 8608 roughness added to the obstacle when set
+  // Lateral extent of the obstacle, vehicle frame (y to the left, 0 on the vehicle's centre line): a wheel whose
+  // centre y lies in [y_from_m, y_to_m] gets the obstacle, any other a flat road (roughness, if any, under both).
+  // Unset: -infinity / +infinity (default: the whole width). Used by make_road; make_profile ignores them.
+  std::optional<double> y_from_m;
+  std::optional<double> y_to_m;
 };
 
-/// Builds the profile. A trapezoid given only height and length uses the validation proportions:
+/// Builds the profile (one, under every wheel: the lateral extent is not applied, a two-track CSV file and
+/// two roughness tracks are InputErrors; make_road in road_tracks.hpp gives each wheel its own profile).
+/// A trapezoid given only height and length uses the validation proportions:
 /// ramps of 0.5/1.7 of the length each, flat 0.7/1.7. Errors: InputError naming the field
 /// ("kind", "height_m", "length_m", "ramp_up_m", ...).
 ProfilePtr make_profile(const ProfileSpec& spec);

@@ -41,6 +41,20 @@ ProfilePtr make_pothole(double x_start_m, double depth_m, double length_m, Potho
 /// Profile from a CSV file with a header and columns x_m, z_m ('#' comment lines allowed).
 /// x strictly increasing (else InputError with file and line), at least 2 rows, finite values.
 /// Linear interpolation, slope of the segment (right-sided at nodes); flat at the end values outside.
+/// A two-track file (see make_csv_tracks) is an InputError("z_m") naming the file and the header line.
 ProfilePtr make_csv_profile(const std::filesystem::path& path);
+
+/// The profiles of a CSV file per wheel track. Track columns (names "z" or "z_..."): either z_m (one profile
+/// under every wheel: left == right, the same pointer) or z_left_m and z_right_m (left: wheels with y > 0,
+/// right: wheels with y < 0, vehicle frame, y to the left). Any other track column (z_middle_m), z_m with
+/// z_left_m/z_right_m, or one of z_left_m/z_right_m alone: InputError naming the column, the file and the
+/// header's line, and the track columns that exist. Other columns are ignored. Rows as make_csv_profile.
+struct CsvTracks {
+  ProfilePtr left, right;
+  bool two_tracks = false;  // the file has z_left_m and z_right_m
+  std::string file;         // the path as given
+  int header_line = 0;
+};
+CsvTracks make_csv_tracks(const std::filesystem::path& path);
 
 }  // namespace roadvib::road
