@@ -9,6 +9,7 @@
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/vehicle/vehicle_outputs.hpp"
+#include "roadvib/vehicle/wheel_layout.hpp"
 
 namespace roadvib::stages {
 
@@ -73,16 +74,19 @@ std::string model_parameter_list(const std::string& model) {
 
 void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
   vehicle::VehicleCase vc = c.vehicle;
+  require(!c.out.empty(), "--out", "an output directory is required");
+  auto model = models::make_model(vc.model);
   if (!c.roughness_class.empty()) {
     road::RoughnessSpec rs = c.roughness;
     if (c.roughness_class.size() != 1) throw InputError("--roughness-class", "expected one letter A..H");
     rs.iso_class = c.roughness_class[0];
     if (c.roughness_seed) rs.seed = static_cast<std::uint64_t>(*c.roughness_seed);
+    // "auto": one track under every wheel for a planar model, two coherent tracks for a 3D model.
+    const bool three_d = !vehicle::wheel_layout(*model, std::nullopt).planar;
+    rs.tracks = road::roughness_tracks_from(c.roughness_tracks, three_d);
     vc.road.roughness = rs;
   }
-  require(!c.out.empty(), "--out", "an output directory is required");
   // The generated model with the case applied and checked: nothing is written before this.
-  auto model = models::make_model(vc.model);
   auto prepared = vehicle::prepare_vehicle(*model, vc, origin);
   auto result = vehicle::run_vehicle(*prepared.system, prepared.run);
   auto lin = vehicle::linearise(*prepared.system, prepared.run.t0_s, result.q_static);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/road/road_tracks.hpp"
 #include "roadvib/vehicle/wheel_layout.hpp"
 
 namespace roadvib::vehicle {
@@ -74,26 +75,38 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
   if (c.tyre != "point" && c.tyre != "disc" && c.tyre != "cam")
     throw InputError("--tyre", "expected point, disc or cam, got '" + c.tyre + "'");
 
-  // The obstacle without roughness first: its extent sets the run window, which sets the stretch over
-  // which the roughness (if any) is tabulated.
-  road::ProfileSpec spec = c.road;
-  spec.roughness.reset();
-  const road::ProfilePtr base = road::make_profile(spec);
-  const double v = c.speed_kmh / 3.6;
-
   // Wheels and axles from the wheel-centre points at the design configuration.
   pv.run.wheels = wheel_layout(model, c.track_width_m);
-  const std::vector<double>& x_axle = pv.run.wheels.tyre_x_m;
+  const WheelLayout& wl = pv.run.wheels;
+  const std::vector<double>& x_axle = wl.tyre_x_m;
+  // The lateral distance between the left and right wheel tracks (two roughness tracks): the front axle's.
+  double y_hi = -1e300, y_lo = 1e300;
+  for (const auto& w : wl.wheels)
+    if (w.axle == 0) y_hi = std::max(y_hi, w.y_m), y_lo = std::min(y_lo, w.y_m);
+  const double spacing = y_hi - y_lo;
+
+  // The road without roughness first: the extent of its obstacles sets the run window, which sets the
+  // stretch over which the roughness (if any) is tabulated.
+  road::ProfileSpec spec = c.road;
+  spec.roughness.reset();
+  const road::Road base = road::make_road(spec, spacing);
+  const double v = c.speed_kmh / 3.6;
+  double ob_begin = 1e300, ob_end = -1e300;
+  for (const auto& p : base.profiles()) {
+    // An exact step has x_begin = x_end but a kink.
+    if (!(p->x_end_m() > p->x_begin_m() || !p->kinks_m().empty())) continue;
+    ob_begin = std::min(ob_begin, p->x_begin_m());
+    ob_end = std::max(ob_end, p->x_end_m());
+  }
+  const bool obstacle = ob_end >= ob_begin;
   const double x_front = *std::max_element(x_axle.begin(), x_axle.end());
   const double x_rear = *std::min_element(x_axle.begin(), x_axle.end());
   const double R0 = model.parameter_index("R0_m") >= 0 ? param(model, "R0_m") : 0.5;
-  // An exact step has x_begin = x_end but a kink.
-  const bool obstacle = base->x_end_m() > base->x_begin_m() || !base->kinks_m().empty();
-  if (obstacle && c.road.kind != "csv" && x_front + R0 >= base->x_begin_m())
+  if (obstacle && c.road.kind != "csv" && x_front + R0 >= ob_begin)
     throw InputError(c.x0_m ? "--x0-m" : "parameter x0_m",
                      fmt::format("the vehicle must start on flat road: front axle at {:g} m, obstacle starts at {:g} m",
-                                 x_front, base->x_begin_m()));
-  const double x_last = obstacle ? base->x_end_m() : x_front;
+                                 x_front, ob_begin));
+  const double x_last = obstacle ? ob_end : x_front;
   pv.run.duration_s = c.duration_s ? *c.duration_s : std::max(0.5, (x_last - x_rear) / v + c.settle_s);
   if (!(pv.run.duration_s > 0)) throw InputError("--duration-s", "must be > 0");
   pv.run.output_dt_s = c.output_dt_s;
@@ -101,17 +114,36 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
   pv.run.integrator.rho_inf = c.rho_inf;
   pv.run.progress = c.progress;
 
-  // Tyres: one contact model per axle over the stretch the wheels travel.
+  // The road under each tyre, over the stretch the wheels travel.
   const double x_min = x_rear - 2 * R0 - 1.0, x_max = x_front + v * pv.run.duration_s + 2 * R0 + 1.0;
   if (c.road.roughness) {
     spec.roughness = c.road.roughness;
     spec.roughness->table_x_min_m = x_min;
     spec.roughness->table_x_max_m = x_max;
-    pv.profile = road::make_profile(spec);
+    pv.road = road::make_road(spec, spacing);
   } else {
-    pv.profile = base;
+    pv.road = base;
   }
-  pv.tyre_profiles.assign(x_axle.size(), pv.profile);
+  pv.tyre_profiles.assign(x_axle.size(), nullptr);
+  for (std::size_t t = 0; t < x_axle.size(); ++t) {
+    if (!wl.planar) {
+      pv.tyre_profiles[t] = pv.road.under_wheel(wl.tyre_y_m[t]);
+      continue;
+    }
+    // A planar tyre stands for a left and a right wheel: both must see the same road.
+    const double ys[2] = {0.5 * wl.track_width_m, -0.5 * wl.track_width_m};
+    if (!pv.road.same_under_all(ys)) {
+      const char* item = c.road.y_from_m || c.road.y_to_m ? "--obstacle-y-from-m"
+                         : c.road.roughness && c.road.roughness->tracks == road::RoughnessTracks::two
+                             ? "--roughness-tracks"
+                             : "--profile-csv";
+      throw InputError(item, fmt::format("model '{}' is planar (each tyre stands for the wheels at y = -+{:g} m), but the "
+                                         "road differs between them ({}): use a 3D model, or a road that is the same "
+                                         "under both wheel tracks",
+                                         model.name(), 0.5 * wl.track_width_m, pv.road.describe()));
+    }
+    pv.tyre_profiles[t] = pv.road.under_wheel(ys[0]);
+  }
   auto make = [&](const ForceElementInfo& fe, int tyre_index) -> std::shared_ptr<const tyre::TyreModel> {
     const auto& profile = pv.tyre_profiles[static_cast<std::size_t>(tyre_index)];
     tyre::TyreParams tp;

@@ -47,7 +47,7 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   j["model"] = std::string(r.model.name());
   j["generator"] = std::string(r.model.generator_banner());
   j["tyre_model"] = r.vcase.tyre;
-  j["road_profile"] = r.prepared.profile->describe();
+  j["road_profile"] = r.prepared.road.describe();
   j["speed_kmh"] = r.vcase.speed_kmh;
   j["duration_s"] = r.prepared.run.duration_s;
   j["dt_s"] = r.prepared.run.integrator.dt_s;
@@ -115,13 +115,13 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   }
   plot_png(out.file("contact_forces.png"),
            fmt::format("{} at {:g} km/h, {} tyre\n{}", r.model.name(), r.vcase.speed_kmh, r.vcase.tyre,
-                       r.prepared.profile->describe()),
+                       r.prepared.road.describe()),
            {total, dyn, road});
 }
 
 std::string vehicle_summary_text(const VehicleReport& r) {
   std::string s = fmt::format("model {} ({}), tyre {}, {:g} km/h\nroad: {}\n", r.model.name(), r.model.description(),
-                              r.vcase.tyre, r.vcase.speed_kmh, r.prepared.profile->describe());
+                              r.vcase.tyre, r.vcase.speed_kmh, r.prepared.road.describe());
   for (std::size_t i = 0; i < r.result.static_load_N.size(); ++i)
     s += fmt::format("axle {}: static load {:.1f} kN, peak dynamic force {:.2f} kN\n", i + 1,
                      r.result.static_load_N[i] / 1e3, r.result.peak_dynamic_N[i] / 1e3);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "roadvib/road/profile_spec.hpp"
+#include "roadvib/road/road_tracks.hpp"
 #include "roadvib/tyre/tyre_model.hpp"
 #include "roadvib/vehicle/vehicle_run.hpp"
 
@@ -38,7 +39,7 @@ using ItemOrigin = std::map<std::string, std::string>;
 
 /// A ready-to-run vehicle step.
 struct PreparedVehicle {
-  std::shared_ptr<const road::Profile> profile;  // the road as described (obstacle and roughness)
+  road::Road road;  // the road as described (obstacles, their lateral extent, roughness tracks)
   std::vector<std::shared_ptr<const road::Profile>> tyre_profiles;  // the road under each tyre
   std::unique_ptr<VehicleSystem> system;
   RunOptions run;
