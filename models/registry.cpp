@@ -2,10 +2,14 @@
 #include "registry.hpp"
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/models/car_3d.hpp"
+#include "roadvib/models/city_bus_3d.hpp"
 #include "roadvib/models/pendulum.hpp"
 #include "roadvib/models/quarter_car.hpp"
 #include "roadvib/models/truck_2d.hpp"
 #include "roadvib/models/truck_3axle_2d.hpp"
+#include "roadvib/models/truck_3axle_3d.hpp"
+#include "roadvib/models/truck_3d.hpp"
 
 namespace roadvib::models {
 
@@ -19,6 +23,10 @@ const Entry kModels[] = {
     {"quarter_car", &make_quarter_car},
     {"truck_3axle_2d", &make_truck_3axle_2d},
     {"pendulum", &make_pendulum},
+    {"truck_3d", &make_truck_3d},
+    {"truck_3axle_3d", &make_truck_3axle_3d},
+    {"city_bus_3d", &make_city_bus_3d},
+    {"car_3d", &make_car_3d},
 };
 }  // namespace
 
