@@ -5,6 +5,7 @@ roadvib_add_gtest(test_vehicle_modes SOURCES test_vehicle_modes.cpp LIBS ${libs}
 roadvib_add_gtest(test_vehicle_bump SOURCES test_vehicle_bump.cpp LIBS ${libs} LABELS vehicle)
 roadvib_add_gtest(test_vehicle_energy SOURCES test_vehicle_energy.cpp LIBS ${libs} LABELS vehicle)
 roadvib_add_gtest(test_wheel_layout SOURCES test_wheel_layout.cpp LIBS ${libs} LABELS vehicle)
+roadvib_add_gtest(test_one_sided_road SOURCES test_one_sided_road.cpp LIBS ${libs} LABELS vehicle)
 roadvib_add_gtest(test_vehicle_cli SOURCES test_vehicle_cli.cpp LIBS ${libs} LABELS vehicle)
 target_compile_definitions(test_vehicle_cli PRIVATE TRUCK_OVER_BUMP="$<TARGET_FILE:truck_over_bump>")
 add_dependencies(test_vehicle_cli truck_over_bump)

@@ -119,7 +119,9 @@ Road make_road(const ProfileSpec& spec, double track_spacing_m) {
                   : fmt::format("under the wheels whose centre has y in [{}, {}] m (vehicle frame, y to the left), "
                                 "flat road beside it",
                                 metres(road.y_from_m_), metres(road.y_to_m_));
-  road.description_ = fmt::format("road: {} {}; {}", obstacle_text, extent, rough_text);
+  // The same road under every wheel: the profile's own description, as for a single wheel track.
+  road.description_ = whole_width && !road.two_tracks_ ? road.inside_[0]->describe()
+                                                      : fmt::format("{} {}; {}", obstacle_text, extent, rough_text);
   return road;
 }
 
