@@ -8,9 +8,10 @@
 //
 // Model (runtime/sem): spectral elements of order 4 on a box (absorbing faces with viscous springs), the road
 // strip standing on the soil with its layers inside the road's elements, explicit leapfrog. Frame: x along
-// the road (x = 0 at the obstacle: box x = file x + --x-shift-m), y = 0 the truck's axis, receivers at
-// (--receiver-x-m, -d, surface). Soil, road, patch and track data default to the representative values of
-// the validation case (printed as such).
+// the road (x = 0 at the obstacle: box x = file x + --x-shift-m), y = 0 the truck's axis, each wheel's patch
+// at its own y (y_wheel{j}_m of the file; a per-axle file: two wheels per axle --track-width-m apart),
+// receivers at (--receiver-x-m, -d, surface), a negative d on the +y side. Soil, road, patch and track data
+// default to the representative values of the validation case (printed as such).
 // Writes DIR/receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2 per receiver d0m, d1m, ...; t_s in the force
 // file's time), DIR/surface.pvd + DIR/snapshots/*.vtu, DIR/resolution.txt, DIR/case.toml, DIR/run.json.
 // The stage itself (schema and run) is stages/ground.

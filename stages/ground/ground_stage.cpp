@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "roadvib/common/csv.hpp"
@@ -64,6 +65,17 @@ std::vector<ground::Layer> road_materials(const std::vector<LayerSpec>& layers) 
 }
 
 
+/// The loads line's wheels: "4 wheels (the file's per-wheel columns) at y = 1, -1, 1, -1 m" or "2 axles as 4
+/// wheels at y = -1, 1, -1, 1 m (track 2 m)"; a wheel whose y varies over the run shows its range LO..HI.
+std::string wheels_text(const sem::WheelForces& f, const std::vector<std::pair<double, double>>& y) {
+  std::string ys;
+  for (const auto& [lo, hi] : y)
+    ys += (ys.empty() ? "" : ", ") + (lo == hi ? fmt::format("{:g}", lo) : fmt::format("{:g}..{:g}", lo, hi));
+  if (f.per_wheel) return fmt::format("{} wheels (the file's per-wheel columns) at y = {} m", f.n_wheels(), ys);
+  return fmt::format("{} axles as {} wheels at y = {} m (track {:g} m)", f.n_wheels() / 2, f.n_wheels(), ys,
+                     f.track_width_m);
+}
+
 }  // namespace
 
 std::vector<double> parse_distances(const std::string& text, const std::string& item) {
@@ -79,15 +91,23 @@ std::vector<double> parse_distances(const std::string& text, const std::string& 
     for (const auto& s : f) dist.push_back(parse_number(s, item));
   }
   require(!dist.empty(), item, "at least one receiver");
-  for (double d : dist) require(d >= 0, item, "distances must not be negative");
+  for (double& d : dist) d += 0.0;  // -0 + 0 = +0 (IEEE 754 round to nearest): "-0" is the receiver d0m
+  std::vector<double> sorted = dist;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  require(twice == sorted.end(), item,
+          fmt::format("the distance {:g} m is given twice (one receiver per distance)", twice == sorted.end() ? 0.0 : *twice));
   return dist;
 }
+
+std::string receiver_name(double d) { return fmt::format("d{:g}m", d + 0.0); }
 
 void ground_schema(Schema& s, GroundCase& c) {
   s.add("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
   s.add("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
   s.add("out", c.out, "output directory (required)", "-");
-  s.add_text("receivers_m", "receiver distances from the wheel path's centre line, m: list \"0,8,16\" or range \"0:24\" (every metre)",
+  s.add_text("receivers_m", "receiver distances from the vehicle's centre line, m (receiver at y = -d: negative d on the "
+             "+y side): list \"-8,0,8,16\" or range \"0:24\" (every metre)",
              [&c](const std::string& t, const std::string& item) { (void)parse_distances(t, item), c.receivers = t; },
              [&c] { return c.receivers; }, "receivers.distances_m");
   s.add("receiver_x_m", c.receiver_x, "x of the receiver line (x = 0: the obstacle), m", "receivers.x_m");
@@ -109,7 +129,10 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("road_axis_y_m", c.road_axis, "y of the road axis (the truck's axis is y = 0), m (representative)", "road.axis_y_m");
   s.add("patch_length_m", c.patch_l, "tyre contact patch along x, per wheel, m (representative)", "vehicle.patch_length_m");
   s.add("patch_width_m", c.patch_w, "tyre contact patch along y, per wheel, m (representative)", "vehicle.patch_width_m");
-  s.add("track_width_m", c.track, "wheel centre to wheel centre, m (representative)", "vehicle.track_width_m");
+  s.add("track_width_m", c.track,
+        "wheel centre to wheel centre for a per-axle contact_forces.csv (two wheels per axle at -+track/2, half the "
+        "force each), m (representative; unset: 2); not with a per-wheel file (its y_wheel{j}_m give each wheel's y)",
+        "vehicle.track_width_m");
   s.add("x_shift_m", c.x_shift, "box x = force-file x + x_shift_m (the box's x = 0 is the obstacle)");
   s.add("order", c.order, "spectral-element order");
   s.add("points_per_wavelength", c.ppw, "GLL intervals per shear wavelength at f_max");
@@ -137,51 +160,71 @@ void run_ground_stage(const GroundCase& c) {
             "own box from --soil, --road and the resolution target); leave --mesh out");
     require(c.output_dt >= 0, "--output-dt-s", "must not be negative");
     const auto load_part = sem::parse_load_part(c.load);
-    auto forces = sem::read_contact_forces(c.forces);
+    const auto forces = sem::read_wheel_forces(c.forces, c.track.value_or(kDefaultTrackWidth_m));
+    if (forces.per_wheel && c.track)
+      throw InputError("--track-width-m",
+                       fmt::format("{} has per-wheel columns: its y_wheel{{j}}_m give each wheel's lateral position, so a "
+                                   "track width does not apply (it is used for per-axle files only); leave "
+                                   "--track-width-m out",
+                                   c.forces));
     const std::vector<double> dist = parse_distances(c.receivers, "--receivers-m");
     const double rmax = *std::max_element(dist.begin(), dist.end());
-    // Time window in the force file's time.
-    const auto& front = forces.axles.front();
-    const auto& rear = forces.axles.back();
+    const double rmin = *std::min_element(dist.begin(), dist.end());
+    // Time window in the force file's time (wheels are numbered front to rear).
+    const auto& front = forces.wheels.front();
+    const auto& rear = forces.wheels.back();
     const double t0 = c.t_start > 0 ? c.t_start : std::max(forces.t_s.front(), time_at(forces.t_s, front.x_m, -c.lead_m - c.x_shift));
     const double dur = c.duration > 0 ? c.duration : time_at(forces.t_s, rear.x_m, 3.0 - c.x_shift) + 0.5 - t0;
     require(dur > 0, "--duration-s", "the run would have no length");
-    // Box around the load path and the receivers.
+    // Box around the load path and the receivers; each wheel's y range over the run.
     double xlo = 1e300, xhi = -1e300;
-    for (const auto& a : forces.axles)
+    std::vector<std::pair<double, double>> wheel_y(forces.n_wheels(), {1e300, -1e300});
+    for (std::size_t j = 0; j < forces.n_wheels(); ++j) {
+      const auto& w = forces.wheels[j];
       for (std::size_t i = 0; i < forces.t_s.size(); ++i)
-        if (forces.t_s[i] >= t0 - 1e-9 && forces.t_s[i] <= t0 + dur + 1e-9)
-          xlo = std::min(xlo, a.x_m[i] + c.x_shift), xhi = std::max(xhi, a.x_m[i] + c.x_shift);
+        if (forces.t_s[i] >= t0 - 1e-9 && forces.t_s[i] <= t0 + dur + 1e-9) {
+          xlo = std::min(xlo, w.x_m[i] + c.x_shift), xhi = std::max(xhi, w.x_m[i] + c.x_shift);
+          wheel_y[j].first = std::min(wheel_y[j].first, w.y_m[i]), wheel_y[j].second = std::max(wheel_y[j].second, w.y_m[i]);
+        }
+    }
     require(xlo <= xhi, "--forces", fmt::format("{}: no samples between t = {:g} and {:g} s", c.forces, t0, t0 + dur));
+    double ywlo = 1e300, ywhi = -1e300;
+    for (const auto& [lo, hi] : wheel_y) ywlo = std::min(ywlo, lo), ywhi = std::max(ywhi, hi);
     sem::GroundModelSpec ms;
     ms.soil = soil_materials(c.soil, c.eta_f);
     ms.road = road_materials(c.road);
     ms.road_width_m = c.road_width, ms.road_axis_y_m = c.road_axis;
     ms.x_min_m = std::min(xlo, c.receiver_x) - c.margin, ms.x_max_m = std::max(xhi, c.receiver_x) + c.margin;
-    ms.y_min_m = -rmax - c.y_margin;
-    ms.y_max_m = std::max(c.road_axis + 0.5 * c.road_width, 0.5 * c.track + c.patch_w) + c.y_margin;
+    // y: the receivers on both sides (receiver at y = -d), the wheels' patches (a patch width beyond the
+    // wheels' centres) and the road strip, each with the margin. Without a road, symmetric wheels and
+    // receivers give a box symmetric about the centre line y = 0.
+    const bool road = !ms.road.empty();
+    const double inf = std::numeric_limits<double>::infinity();
+    ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - c.y_margin;
+    ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + c.y_margin;
     ms.depth_m = c.depth, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
     ms.x_breaks_m = {c.receiver_x};
     auto model = sem::build_ground_model(ms);
     if (load_part == sem::LoadPart::total && c.springs)
       model.box.set_boundary_springs({0.5 * (xlo + xhi), 0.0, 0.0});
     sem::MovingLoadOptions lo;
-    lo.patch_length_m = c.patch_l, lo.patch_width_m = c.patch_w, lo.track_width_m = c.track, lo.y_path_m = 0;
+    lo.patch_length_m = c.patch_l, lo.patch_width_m = c.patch_w, lo.y_path_m = 0;
     lo.x_shift_m = c.x_shift, lo.load = load_part;
-    if (!ms.road.empty()) lo.y_road_min_m = model.road_y_min_m, lo.y_road_max_m = model.road_y_max_m;
+    if (road) lo.y_road_min_m = model.road_y_min_m, lo.y_road_max_m = model.road_y_max_m;
     const sem::MovingTyreLoads loads(model.box, forces, lo);
     sem::GroundRunCase gc;
     gc.t_begin_s = t0, gc.duration_s = dur, gc.ramp_s = c.ramp, gc.dt_s = c.dt;
-    for (double d : dist) gc.receivers.push_back({fmt::format("d{:g}m", d), {c.receiver_x, -d, model.surface_z_m(-d)}});
+    for (double d : dist) gc.receivers.push_back({receiver_name(d), {c.receiver_x, -d, model.surface_z_m(-d)}});
     loads.validate(t0, t0 + dur);  // before the output directory exists
     for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
     OutputDir dir(c.out);
+    const std::string wheels = wheels_text(forces, wheel_y);
     std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
                 "shared/reference/validation-case.md unless set (not measured)\n");
-    std::printf("loads: %s force of %zu axles from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
+    std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
                 "y %.1f..%.1f, depth %.1f m\n",
-                sem::to_string(load_part), forces.n_axles(), c.forces.c_str(), t0, t0 + dur, xlo, xhi, ms.x_min_m, ms.x_max_m,
-                ms.y_min_m, ms.y_max_m, ms.depth_m);
+                sem::to_string(load_part), wheels.c_str(), c.forces.c_str(), t0, t0 + dur, xlo, xhi, ms.x_min_m,
+                ms.x_max_m, ms.y_min_m, ms.y_max_m, ms.depth_m);
     // Resolution check before stepping.
     std::vector<std::string> warnings;
     gc.local_time_stepping = c.lts;
@@ -245,13 +288,25 @@ void run_ground_stage(const GroundCase& c) {
       for (const auto& w : warnings) f << "warning: " << w << "\n";
     }
     {
+      // A per-axle file ran with the track width it was split over (written out, as every default is).
+      GroundCase resolved = c;
+      if (!forces.per_wheel) resolved.track = forces.track_width_m;
       std::ofstream f(dir.file("case.toml"));
       f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n"
-        << resolved_case_toml("ground_response", "ground", ground_schema, c);
+        << "# loads: " << wheels << "\n"
+        << resolved_case_toml("ground_response", "ground", ground_schema, resolved);
     }
     nlohmann::json j;
     j["representative_data"] = true;
     j["load"] = sem::to_string(load_part);
+    j["wheel_columns"] = forces.per_wheel;  // false: per-axle columns, two wheels per axle at -+track/2
+    j["track_width_m"] = forces.per_wheel ? nlohmann::json(nullptr) : nlohmann::json(forces.track_width_m);
+    j["wheels"] = nlohmann::json::array();
+    for (std::size_t w = 0; w < forces.n_wheels(); ++w) {
+      nlohmann::json jw = {{"y_min_m", wheel_y[w].first}, {"y_max_m", wheel_y[w].second}};
+      if (forces.per_wheel) jw["wheel"] = w + 1; else jw["axle"] = forces.wheels[w].axle;
+      j["wheels"].push_back(jw);
+    }
     j["t_begin_s"] = t0, j["duration_s"] = dur, j["dt_s"] = res.dt_s, j["stable_dt_s"] = res.stable_dt_s;
     j["road_substeps"] = res.substeps;
     j["damping_model"] = fc > 0 ? "band-limited" : "kelvin-voigt", j["damping_cutoff_hz"] = fc;

@@ -4,6 +4,7 @@
 // layered soil, the free-field response at the receivers.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@
 
 namespace roadvib::stages {
 
+/// The track width of a per-axle contact_forces.csv when the case does not set one (representative).
+inline constexpr double kDefaultTrackWidth_m = 2.0;
+
 struct GroundCase {
   std::string forces, mesh, out, receivers = "0:24", load = "total";
   std::vector<LayerSpec> soil = parse_soil_layers(
@@ -19,7 +23,10 @@ struct GroundCase {
   std::vector<LayerSpec> road = parse_road_layers("0.15,5e9,0.35,2300;0.30,3e8,0.35,2100;0.40,1.5e8,0.35,2000", "road");
   double duration = 0, fmax = 50, t_start = 0, lead_m = 6, ramp = 0.5, eta_f = 15, ppw = 6, size = 0, dt = 0;
   double receiver_x = 0, x_shift = 0, margin = 8, depth = 20, y_margin = 6;
-  double patch_l = 0.20, patch_w = 0.25, track = 2.0, road_width = 7.0, road_axis = 1.75;
+  double patch_l = 0.20, patch_w = 0.25, road_width = 7.0, road_axis = 1.75;
+  /// Track width of a per-axle contact_forces.csv (unset: kDefaultTrackWidth_m); an error with a per-wheel
+  /// file, whose y_wheel{j}_m give each wheel's y.
+  std::optional<double> track;
   double output_dt = 1e-3;
   int order = 4, snapshot_every = -1;
   bool springs = true, lts = true;
@@ -30,11 +37,17 @@ struct GroundCase {
 /// Binds every key of the ground stage to `c`.
 void ground_schema(Schema& s, GroundCase& c);
 
-/// Receiver distances of "0,8,16" (a list) or "0:24" (every metre); `item` names the option in errors.
+/// Receiver distances of "0,8,16" (a list) or "0:24" (every metre), m from the vehicle's centre line:
+/// positive on the -y side (receiver at y = -d), negative on the +y side; -0 reads as 0. InputError naming
+/// `item` for bad numbers, no receiver or a distance given twice.
 std::vector<double> parse_distances(const std::string& text, const std::string& item);
 
+/// The receivers.csv name of the receiver at distance d: "d8m", "d2.5m"; "d-8m" for the +y side.
+std::string receiver_name(double distance_m);
+
 /// Runs the ground step and writes receivers.csv, surface.pvd + snapshots/, resolution.txt, case.toml and
-/// run.json into c.out (staged: a failure leaves nothing behind).
+/// run.json into c.out (staged: a failure leaves nothing behind). Each wheel of the force file loads its
+/// own patch (sem::read_wheel_forces; per-axle files: two wheels per axle at -+ the track width / 2).
 void run_ground_stage(const GroundCase& c);
 
 }  // namespace roadvib::stages

@@ -1,8 +1,8 @@
 // The receiver-table driver: on a table in the receivers.csv layout whose velocities are a Hann burst plus a
 // constant offset (the drift the paper's high-pass removes), the high-passed PPV is the burst's
-// amplitude, the dominant frequency the burst's, the distance comes from the name, and KB_Fmax is that
-// of the burst alone; without the high-pass the offset is in the PPV. Missing columns and a non-uniform
-// time step are InputErrors naming the column and the file.
+// amplitude, the dominant frequency the burst's, the distance comes from the name (negative for "d-8m"),
+// and KB_Fmax is that of the burst alone; without the high-pass the offset is in the PPV. Missing columns
+// and a non-uniform time step are InputErrors naming the column and the file.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -103,4 +103,16 @@ TEST(PostReceivers, BadTablesNameTheColumnAndFile) {
     EXPECT_EQ(e.item(), "t_s");
     EXPECT_EQ(e.line(), 102);
   }
+}
+
+TEST(PostReceivers, DistanceFromTheName) {
+  // The ground step names a receiver at distance d "d{d}m" (d < 0: on the vehicle's +y side), the
+  // hemisphere route a radius "r{r}m"; anything else has no distance.
+  EXPECT_DOUBLE_EQ(*distance_from_name("d8m"), 8.0);
+  EXPECT_DOUBLE_EQ(*distance_from_name("d0m"), 0.0);
+  EXPECT_DOUBLE_EQ(*distance_from_name("d-8m"), -8.0);
+  EXPECT_DOUBLE_EQ(*distance_from_name("d-2.5m"), -2.5);
+  EXPECT_DOUBLE_EQ(*distance_from_name("r12.5m"), 12.5);
+  for (const char* name : {"r-2m", "d--8m", "d-m", "d8", "deep", "d8mm", "-d8m"})
+    EXPECT_FALSE(distance_from_name(name).has_value()) << name;
 }

@@ -1,8 +1,12 @@
 # Ground step of the paper's model on the spectral-element box: superposition of the moving load,
 # no drift under a standing load, patch test across the road-soil interface, no-road model = lamb's layered run,
-# ground_response bad input; the free surface of the snapshots.
+# ground_response bad input; the ground stage's per-wheel loads (mirror symmetry, per-axle = per-wheel file,
+# receivers on both sides); the free surface of the snapshots.
 roadvib_add_gtest(test_sem_ground_model SOURCES test_ground_model.cpp LIBS roadvib_sem LABELS sem)
 roadvib_add_gtest(test_sem_surface_snapshot SOURCES test_surface_snapshot.cpp LIBS roadvib_sem LABELS sem)
+if(TARGET roadvib_stage_ground)
+  roadvib_add_gtest(test_ground_stage_wheels SOURCES test_ground_stage_wheels.cpp LIBS roadvib_stage_ground LABELS sem)
+endif()
 if(TARGET ground_response AND TARGET truck_over_bump)
   roadvib_add_gtest(test_ground_response_cli SOURCES test_ground_response_cli.cpp LIBS roadvib_common LABELS sem)
   target_compile_definitions(test_ground_response_cli PRIVATE GROUND_RESPONSE_EXE="$<TARGET_FILE:ground_response>"

@@ -1,5 +1,5 @@
-// Shared helpers of the moving-load tests: small one-layer spectral-element boxes, in-memory axle histories,
-// and the surface coordinates of the nodal forces (to take their polynomial moments).
+// Shared helpers of the moving-load tests: small one-layer spectral-element boxes, in-memory axle and wheel
+// histories, and the surface coordinates of the nodal forces (to take their polynomial moments).
 #pragma once
 
 #include <array>
@@ -37,6 +37,27 @@ inline sem::AxleForces make_forces(std::vector<double> t_s, const std::vector<st
     a.F_dynamic_N = F_dynamic_N[i];
     for (double d : a.F_dynamic_N) a.F_static_N.push_back(F_static_N[i]), a.F_N.push_back(F_static_N[i] + d);
     f.axles.push_back(std::move(a));
+  }
+  return f;
+}
+
+/// One wheel per entry of x (positions per sample) with its y per sample, F_static constant, F_dynamic
+/// given per sample; per_wheel (the file's own wheels).
+inline sem::WheelForces make_wheel_forces(std::vector<double> t_s, const std::vector<std::vector<double>>& x_m,
+                                          const std::vector<std::vector<double>>& y_m,
+                                          const std::vector<double>& F_static_N,
+                                          const std::vector<std::vector<double>>& F_dynamic_N) {
+  sem::WheelForces f;
+  f.source = "test_wheel_forces.csv";
+  f.t_s = std::move(t_s);
+  f.per_wheel = true;
+  for (std::size_t j = 0; j < x_m.size(); ++j) {
+    sem::WheelForceHistory w;
+    w.x_m = x_m[j];
+    w.y_m = y_m[j];
+    w.F_dynamic_N = F_dynamic_N[j];
+    for (double d : w.F_dynamic_N) w.F_static_N.push_back(F_static_N[j]), w.F_N.push_back(F_static_N[j] + d);
+    f.wheels.push_back(std::move(w));
   }
   return f;
 }

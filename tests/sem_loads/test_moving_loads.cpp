@@ -2,6 +2,10 @@
 // linearly in time (against hand-computed interpolants), the total or only the dynamic part, x_shift_m, and
 // every bad input: a force file that does not cover the run, a load that moves off the box in x, a patch
 // that leaves the road strip or the box in y, a patch larger than the road or the box, bad options.
+// Per-wheel histories: each wheel loads its own patch at its own x and y (a y history interpolated in time),
+// checked by the force and its first moments against hand-computed values; a per-axle history and the
+// same wheels numbered as a per-wheel file gives bitwise the same nodal forces; a wheel that leaves the
+// road strip (now or later in the run) or the box is named.
 #include <cmath>
 #include <gtest/gtest.h>
 #include <string>
@@ -41,6 +45,14 @@ Sums sums(const ElasticBox& box, const MovingTyreLoads& loads, double t) {
 }
 
 using roadvib::test::input_error;
+
+// Three wheels on box3 at t = 0, 0.1, 0.3 s: wheels 1 and 2 side by side (wheel 2's y moves from -0.6 to
+// 0 m), wheel 3 behind them; F_static 1000 / 900 / 1500 N.
+WheelForces three_wheels(std::vector<double> y1 = {0.8, 0.8, 0.8}, std::vector<double> x2 = {0.5, 0.7, 1.0}) {
+  return test::make_wheel_forces({0, 0.1, 0.3}, {{0.5, 0.7, 1.0}, x2, {-1.0, -0.8, -0.5}},
+                                 {y1, {-0.6, -0.4, 0.0}, {0.3, 0.3, 0.3}}, {1000, 900, 1500},
+                                 {{0, 200, 100}, {0, -100, 300}, {0, 50, -50}});
+}
 
 }  // namespace
 
@@ -179,4 +191,91 @@ TEST(SemMovingLoads, BadOptionsNameTheItem) {
   o = {};
   o.x_shift_m = std::nan("");
   EXPECT_EQ(item_for(o), "x_shift_m");
+}
+
+TEST(SemMovingLoads, EachWheelLoadsItsOwnPatch) {
+  const auto box = box3();
+  MovingLoadOptions o;
+  o.y_path_m = 0.1;
+  o.track_width_m = 0.1;  // not used for per-wheel histories (it is less than the patch width)
+  const MovingTyreLoads loads(box, three_wheels(), o);
+  // t = 0.2 s, halfway through the second interval: x 0.85, 0.85, -0.65 m; y (vehicle frame) 0.8, -0.2,
+  // 0.3 m; F 1150, 1000, 1500 N.
+  const double F[3] = {1150, 1000, 1500}, x[3] = {0.85, 0.85, -0.65}, y[3] = {0.8, -0.2, 0.3};
+  const auto p = loads.patches(0.2);
+  ASSERT_EQ(p.size(), 3u);
+  double f = 0, fx = 0, fy = 0;
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_EQ(p[j].wheel, j);
+    EXPECT_NEAR(p[j].x_m, x[j], 1e-14);
+    EXPECT_NEAR(p[j].y_m, 0.1 + y[j], 1e-14);
+    EXPECT_NEAR(p[j].force_N, F[j], 1e-11);
+    f += F[j], fx += F[j] * x[j], fy += F[j] * (0.1 + y[j]);
+  }
+  const auto s = sums(box, loads, 0.2);
+  EXPECT_NEAR(s.f, f, 1e-12 * f);
+  EXPECT_NEAR(s.fx, fx, 1e-12 * f);
+  EXPECT_NEAR(s.fy, fy, 1e-12 * f);
+  EXPECT_EQ(loads.wheel_name(2), "wheel 3");
+}
+
+TEST(SemMovingLoads, PerAxleAndPerWheelNumberingGiveBitwiseTheSameForces) {
+  const auto box = box3();
+  MovingLoadOptions o;
+  o.y_path_m = 0.1, o.track_width_m = 1.8;  // wheels at y = -0.8 and 1.0 m: not exact sums of the parts
+  const MovingTyreLoads axles(box, two_axles(), o);
+  // The same wheels as a per-wheel file numbers them: front to rear, within an axle from +y to -y.
+  WheelForces w = wheels_from_axles(two_axles(), 1.8);
+  ASSERT_EQ(w.n_wheels(), 4u);
+  w.wheels = {w.wheels[1], w.wheels[0], w.wheels[3], w.wheels[2]};
+  for (auto& h : w.wheels) h.axle = 0;
+  w.per_wheel = true;
+  const MovingTyreLoads wheels(box, w, o);
+  EXPECT_EQ(axles.wheel_name(1), "axle 1's wheel at y_path_m + track/2");
+  for (double t : {0.0, 0.05, 0.1, 0.25, 0.3}) {
+    SCOPED_TRACE(::testing::Message() << "t = " << t);
+    std::vector<std::pair<std::size_t, double>> a, b;
+    axles.nodal_forces(t, a);
+    wheels.nodal_forces(t, b);
+    EXPECT_EQ(a, b);  // the same (dof, force) sequence, bit for bit
+    EXPECT_FALSE(a.empty());
+  }
+}
+
+TEST(SemMovingLoads, WheelOffTheRoadOrTheBoxIsNamed) {
+  const auto box = box3();
+  MovingLoadOptions o;
+  o.y_road_min_m = -1.5, o.y_road_max_m = 1.5;
+  MovingTyreLoads ok(box, three_wheels(), o);
+  // Wheel 1 at y = 1.45 m: its patch reaches 1.575 m, beyond the road edge.
+  auto e = input_error([&] { MovingTyreLoads l(box, three_wheels({1.45, 1.45, 1.45}), o); });
+  EXPECT_EQ(e.item(), "--forces y_wheel1_m");
+  EXPECT_NE(std::string(e.what()).find("wheel 1 (y = 1.45 m"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("leaves the road strip y = -1.5..1.5 m"), std::string::npos) << e.what();
+  // Without a road, y = 1.95 m leaves the box (y = -2..2 m).
+  e = input_error([&] { MovingTyreLoads l(box, three_wheels({1.95, 1.95, 1.95})); });
+  EXPECT_EQ(e.item(), "--forces y_wheel1_m");
+  EXPECT_NE(std::string(e.what()).find("leaves the box y = -2..2 m"), std::string::npos) << e.what();
+  // A y history that leaves the road later: 1.2 m at t = 0.1 s (patch edge 1.325 m) to 1.5 m at t = 0.3 s,
+  // off the road after t = 0.1 + 0.2 (1.375 - 1.2) / 0.3 = 0.2167 s.
+  const MovingTyreLoads drifting(box, three_wheels({1.0, 1.2, 1.5}), o);
+  drifting.validate(0, 0.2);
+  e = input_error([&] { drifting.validate(0, 0.3); });
+  EXPECT_EQ(e.item(), "--forces y_wheel1_m");
+  EXPECT_NE(std::string(e.what()).find("at t = 0.3 s"), std::string::npos) << e.what();
+  std::vector<std::pair<std::size_t, double>> out;
+  drifting.nodal_forces(0.2, out);
+  EXPECT_EQ(input_error([&] { drifting.nodal_forces(0.25, out); }).item(), "--forces y_wheel1_m");
+}
+
+TEST(SemMovingLoads, WheelLeavingTheBoxAlongXIsNamed) {
+  const auto box = box3();
+  MovingLoadOptions o;
+  o.x_shift_m = 0.5;  // wheel 2 reaches x = 2 m (its patch 2.1 m) at t = 0.3 s; wheel 1 stays at 1.5 m
+  const MovingTyreLoads loads(box, three_wheels({0.8, 0.8, 0.8}, {0.5, 0.7, 1.5}), o);
+  loads.validate(0, 0.2);
+  const auto e = input_error([&] { loads.validate(0, 0.3); });
+  EXPECT_EQ(e.item(), "--forces x_wheel2_m");
+  EXPECT_NE(std::string(e.what()).find("wheel 2's contact patch reaches x = 1.9..2.1 m at t = 0.3 s"), std::string::npos)
+      << e.what();
 }

@@ -32,10 +32,12 @@ std::vector<std::string> receiver_names(const Table& t) {
 }
 
 std::optional<double> distance_from_name(const std::string& name) {
-  static const std::regex re(R"(^[dr]([0-9]+(\.[0-9]*)?)m$)");
+  // dNm: N may be negative (a receiver of the ground step on the vehicle's +y side, "d-8m"); rNm: a radius.
+  static const std::regex re(R"(^(d-?|r)([0-9]+(\.[0-9]*)?)m$)");
   std::smatch m;
   if (!std::regex_match(name, m, re)) return std::nullopt;
-  return std::stod(m[1].str());
+  const double d = std::stod(m[2].str());
+  return m[1].str() == "d-" ? -d : d;
 }
 
 PostResult process_receivers(const Table& t, const PostOptions& o) {

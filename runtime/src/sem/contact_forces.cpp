@@ -1,5 +1,6 @@
-// Reading the vehicle step's contact_forces.csv: axle detection from the column names, strictly increasing
-// times, finite values; every error names the file, the column and (for values) the line.
+// Reading the vehicle step's contact_forces.csv: per-wheel or per-axle columns detected from the column
+// names, strictly increasing times, finite values; every error names the file, the column and (for values)
+// the line. Per-axle histories become two wheels each at -+track/2.
 #include "roadvib/sem/contact_forces.hpp"
 
 #include <algorithm>
@@ -14,8 +15,8 @@ namespace roadvib::sem {
 
 namespace {
 
-/// Axle number i when `name` is PREFIX{i}SUFFIX with i a positive decimal integer, else 0.
-std::size_t axle_number(const std::string& name, const std::string& prefix, const std::string& suffix) {
+/// Number i when `name` is PREFIX{i}SUFFIX with i a positive decimal integer, else 0.
+std::size_t column_number(const std::string& name, const std::string& prefix, const std::string& suffix) {
   if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
       name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
     return 0;
@@ -25,51 +26,41 @@ std::size_t axle_number(const std::string& name, const std::string& prefix, cons
   return std::size_t(std::stoul(digits));
 }
 
-const char* const kForceColumns[4][2] = {
-    {"x_axle", "_m"}, {"F_static_axle", "_N"}, {"F_dynamic_axle", "_N"}, {"F_axle", "_N"}};
+struct ColumnName {
+  const char* prefix;
+  const char* suffix;
+};
 
-}  // namespace
+/// The columns every axle / wheel must have, in the order of their destinations.
+const ColumnName kAxleColumns[] = {{"x_axle", "_m"}, {"F_static_axle", "_N"}, {"F_dynamic_axle", "_N"}, {"F_axle", "_N"}};
+const ColumnName kAxleExtra[] = {{"Fx_axle", "_N"}, {"contact_axle", ""}};
+const ColumnName kWheelColumns[] = {
+    {"x_wheel", "_m"}, {"y_wheel", "_m"}, {"F_static_wheel", "_N"}, {"F_dynamic_wheel", "_N"}, {"F_wheel", "_N"}};
+const ColumnName kWheelExtra[] = {{"Fx_wheel", "_N"}, {"Fy_wheel", "_N"}, {"contact_wheel", ""}};
 
-AxleForces read_contact_forces(const std::filesystem::path& file) {
-  const std::string fname = file.string();
-  const Table t = read_csv(file);
-  AxleForces out;
-  out.source = fname;
-  out.row_lines = t.row_lines;
-
-  // The highest axle number that any axle column mentions.
+/// The highest number that any column of the given families mentions (0: none).
+template <std::size_t A, std::size_t B>
+std::size_t highest_number(const Table& t, const ColumnName (&required)[A], const ColumnName (&extra)[B]) {
   std::size_t n = 0;
   for (const auto& c : t.columns) {
-    for (const auto& pc : kForceColumns) n = std::max(n, axle_number(c, pc[0], pc[1]));
-    n = std::max({n, axle_number(c, "Fx_axle", "_N"), axle_number(c, "contact_axle", "")});
+    for (const auto& pc : required) n = std::max(n, column_number(c, pc.prefix, pc.suffix));
+    for (const auto& pc : extra) n = std::max(n, column_number(c, pc.prefix, pc.suffix));
   }
-  if (n == 0)
-    throw InputError("x_axle1_m",
-                     "no axle columns: expected t_s, then per axle i = 1, 2, ... x_axle{i}_m, F_static_axle{i}_N, "
-                     "F_dynamic_axle{i}_N, F_axle{i}_N (the contact_forces.csv of truck_over_bump)",
-                     fname);
-  const auto& time = t.data[t.column("t_s", fname)];
+  return n;
+}
 
-  std::vector<std::size_t> used;  // column indices whose values must be finite
-  used.push_back(t.column("t_s", fname));
-  out.axles.resize(n);
-  for (std::size_t i = 1; i <= n; ++i) {
-    std::vector<double>* dest[4] = {&out.axles[i - 1].x_m, &out.axles[i - 1].F_static_N, &out.axles[i - 1].F_dynamic_N,
-                                    &out.axles[i - 1].F_N};
-    for (int k = 0; k < 4; ++k) {
-      const std::string name = fmt::format("{}{}{}", kForceColumns[k][0], i, kForceColumns[k][1]);
-      const auto it = std::find(t.columns.begin(), t.columns.end(), name);
-      if (it == t.columns.end())
-        throw InputError(name,
-                         fmt::format("missing column: the file has columns of axle {} (of {}), which needs x_axle{}_m, "
-                                     "F_static_axle{}_N, F_dynamic_axle{}_N and F_axle{}_N",
-                                     i, n, i, i, i, i),
-                         fname);
-      const auto c = std::size_t(it - t.columns.begin());
-      used.push_back(c);
-      *dest[k] = t.data[c];
-    }
-  }
+/// Index of column `name`; InputError naming it, the `what` (e.g. "axle 2 (of 3)") and `needs` otherwise.
+std::size_t required_column(const Table& t, const std::string& name, const std::string& what, const std::string& needs,
+                            const std::string& fname) {
+  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
+  if (it == t.columns.end())
+    throw InputError(name, fmt::format("missing column: the file has columns of {}, which needs {}", what, needs), fname);
+  return std::size_t(it - t.columns.begin());
+}
+
+/// The checks every layout shares: at least two rows, finite values in the `used` columns, strictly
+/// increasing t_s (column `ct`).
+void check_rows(const Table& t, std::size_t ct, const std::vector<std::size_t>& used, const std::string& fname) {
   if (t.rows() < 2)
     throw InputError("t_s", fmt::format("needs at least two rows (a force history), found {}", t.rows()), fname,
                      t.rows() ? t.line_of(0) : 0);
@@ -77,13 +68,104 @@ AxleForces read_contact_forces(const std::filesystem::path& file) {
     for (std::size_t r = 0; r < t.rows(); ++r)
       if (!std::isfinite(t.data[c][r]))
         throw InputError(t.columns[c], fmt::format("value {:g} is not finite", t.data[c][r]), fname, t.line_of(r));
+  const auto& time = t.data[ct];
   for (std::size_t r = 1; r < t.rows(); ++r)
     if (!(time[r] > time[r - 1]))
       throw InputError("t_s",
                        fmt::format("times must increase strictly: t = {:.10g} s follows t = {:.10g} s", time[r],
                                    time[r - 1]),
                        fname, t.line_of(r));
-  out.t_s = time;
+}
+
+AxleForces axles_of(const Table& t, const std::string& fname) {
+  AxleForces out;
+  out.source = fname;
+  out.row_lines = t.row_lines;
+  const std::size_t n = highest_number(t, kAxleColumns, kAxleExtra);
+  if (n == 0)
+    throw InputError("x_axle1_m",
+                     "no axle or wheel columns: expected t_s, then per wheel j = 1, 2, ... x_wheel{j}_m, y_wheel{j}_m, "
+                     "F_static_wheel{j}_N, F_dynamic_wheel{j}_N, F_wheel{j}_N, or per axle i = 1, 2, ... x_axle{i}_m, "
+                     "F_static_axle{i}_N, F_dynamic_axle{i}_N, F_axle{i}_N (the contact_forces.csv of truck_over_bump)",
+                     fname);
+  const std::size_t ct = t.column("t_s", fname);
+  std::vector<std::size_t> used{ct};  // column indices whose values must be finite
+  out.axles.resize(n);
+  for (std::size_t i = 1; i <= n; ++i) {
+    auto& a = out.axles[i - 1];
+    std::vector<double>* dest[4] = {&a.x_m, &a.F_static_N, &a.F_dynamic_N, &a.F_N};
+    const std::string what = fmt::format("axle {} (of {})", i, n);
+    const std::string needs = fmt::format("x_axle{0}_m, F_static_axle{0}_N, F_dynamic_axle{0}_N and F_axle{0}_N", i);
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::string name = fmt::format("{}{}{}", kAxleColumns[k].prefix, i, kAxleColumns[k].suffix);
+      const std::size_t c = required_column(t, name, what, needs, fname);
+      used.push_back(c);
+      *dest[k] = t.data[c];
+    }
+  }
+  check_rows(t, ct, used, fname);
+  out.t_s = t.data[ct];
+  return out;
+}
+
+WheelForces wheels_of(const Table& t, std::size_t n, const std::string& fname) {
+  WheelForces out;
+  out.source = fname;
+  out.row_lines = t.row_lines;
+  out.per_wheel = true;
+  const std::size_t ct = t.column("t_s", fname);
+  std::vector<std::size_t> used{ct};
+  out.wheels.resize(n);
+  for (std::size_t j = 1; j <= n; ++j) {
+    auto& w = out.wheels[j - 1];
+    std::vector<double>* dest[5] = {&w.x_m, &w.y_m, &w.F_static_N, &w.F_dynamic_N, &w.F_N};
+    const std::string what = fmt::format("wheel {} (of {})", j, n);
+    const std::string needs = fmt::format(
+        "x_wheel{0}_m, y_wheel{0}_m, F_static_wheel{0}_N, F_dynamic_wheel{0}_N and F_wheel{0}_N", j);
+    for (std::size_t k = 0; k < 5; ++k) {
+      const std::string name = fmt::format("{}{}{}", kWheelColumns[k].prefix, j, kWheelColumns[k].suffix);
+      const std::size_t c = required_column(t, name, what, needs, fname);
+      used.push_back(c);
+      *dest[k] = t.data[c];
+    }
+  }
+  check_rows(t, ct, used, fname);
+  out.t_s = t.data[ct];
+  return out;
+}
+
+}  // namespace
+
+AxleForces read_contact_forces(const std::filesystem::path& file) { return axles_of(read_csv(file), file.string()); }
+
+WheelForces read_wheel_forces(const std::filesystem::path& file, double track_width_m) {
+  const std::string fname = file.string();
+  const Table t = read_csv(file);
+  if (const std::size_t n = highest_number(t, kWheelColumns, kWheelExtra)) return wheels_of(t, n, fname);
+  return wheels_from_axles(axles_of(t, fname), track_width_m);
+}
+
+WheelForces wheels_from_axles(const AxleForces& a, double track_width_m) {
+  WheelForces out;
+  out.source = a.source;
+  out.t_s = a.t_s;
+  out.row_lines = a.row_lines;
+  out.per_wheel = false;
+  out.track_width_m = track_width_m;
+  for (std::size_t i = 0; i < a.n_axles(); ++i) {
+    const auto& ax = a.axles[i];
+    for (const double side : {-0.5, 0.5}) {
+      WheelForceHistory w;
+      w.axle = i + 1;
+      w.x_m = ax.x_m;
+      w.y_m.assign(ax.x_m.size(), side * track_width_m);
+      // Halving is exact in binary floating point: the wheels' forces interpolate to exactly half the axle's.
+      for (double f : ax.F_static_N) w.F_static_N.push_back(0.5 * f);
+      for (double f : ax.F_dynamic_N) w.F_dynamic_N.push_back(0.5 * f);
+      for (double f : ax.F_N) w.F_N.push_back(0.5 * f);
+      out.wheels.push_back(std::move(w));
+    }
+  }
   return out;
 }
 

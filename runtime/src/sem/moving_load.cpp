@@ -1,4 +1,4 @@
-// Moving tyre loads: time interpolation of the axle histories, placement of the wheel patches, their
+// Moving tyre loads: time interpolation of the wheel histories, placement of the wheel patches, their
 // validation against the road strip, the box and the force file's time range, and consistent nodal forces
 // by exact Gauss-Legendre integration of the GLL basis over each patch-element overlap.
 #include "roadvib/sem/moving_load.hpp"
@@ -72,27 +72,34 @@ LoadPart parse_load_part(const std::string& s) {
 
 const char* to_string(LoadPart p) { return p == LoadPart::total ? "total" : "dynamic"; }
 
-MovingTyreLoads::MovingTyreLoads(const ElasticBox& box, AxleForces forces, MovingLoadOptions options)
+MovingTyreLoads::MovingTyreLoads(const ElasticBox& box, const AxleForces& forces, MovingLoadOptions options)
+    : MovingTyreLoads(box, wheels_from_axles(forces, options.track_width_m), options) {}
+
+MovingTyreLoads::MovingTyreLoads(const ElasticBox& box, WheelForces forces, MovingLoadOptions options)
     : box_(box), forces_(std::move(forces)), opt_(options) {
   const MovingLoadOptions& o = opt_;
   const BoxGrid& g = box_.grid();
   const std::string& src = forces_.source;
-  require(forces_.n_axles() > 0, "--forces", fmt::format("{}: no axle", src));
+  require(forces_.n_wheels() > 0, "--forces", fmt::format("{}: no wheel", src));
   require(forces_.t_s.size() >= 2, "--forces", fmt::format("{}: needs at least two samples", src));
   for (std::size_t k = 1; k < forces_.t_s.size(); ++k)
     require(forces_.t_s[k] > forces_.t_s[k - 1], "--forces", fmt::format("{}: times must increase strictly", src));
-  for (const auto& a : forces_.axles)
-    require(a.x_m.size() == forces_.t_s.size() && a.F_N.size() == forces_.t_s.size() &&
-                a.F_dynamic_N.size() == forces_.t_s.size(),
-            "--forces", fmt::format("{}: every axle needs one value per sample", src));
+  for (std::size_t j = 0; j < forces_.n_wheels(); ++j) {
+    const auto& w = forces_.wheels[j];
+    const std::size_t n = forces_.t_s.size();
+    require(w.x_m.size() == n && w.y_m.size() == n && w.F_N.size() == n && w.F_dynamic_N.size() == n, "--forces",
+            fmt::format("{}: every wheel needs one value per sample ({} has not)", src, wheel_name(j)));
+    for (double y : w.y_m) require(std::isfinite(y), "--forces", fmt::format("{}: {}'s y must be finite", src, wheel_name(j)));
+  }
 
   require(std::isfinite(o.patch_length_m) && o.patch_length_m > 0 && std::isfinite(o.patch_width_m) &&
               o.patch_width_m > 0,
           "contact patch",
           fmt::format("length and width must be positive, got {:g} m x {:g} m", o.patch_length_m, o.patch_width_m));
-  require(std::isfinite(o.track_width_m) && o.track_width_m >= o.patch_width_m, "track width",
-          fmt::format("must be at least the patch width {:g} m (the two wheels' patches must not overlap), got {:g} m",
-                      o.patch_width_m, o.track_width_m));
+  if (!forces_.per_wheel)
+    require(std::isfinite(forces_.track_width_m) && forces_.track_width_m >= o.patch_width_m, "track width",
+            fmt::format("must be at least the patch width {:g} m (the two wheels' patches must not overlap), got {:g} m",
+                        o.patch_width_m, forces_.track_width_m));
   require(std::isfinite(o.y_path_m), "y_path_m", "must be finite");
   require(std::isfinite(o.x_shift_m), "x_shift_m", "must be finite");
   require(!std::isnan(o.y_road_min_m) && !std::isnan(o.y_road_max_m) && o.y_road_max_m > o.y_road_min_m, "road strip",
@@ -110,23 +117,19 @@ MovingTyreLoads::MovingTyreLoads(const ElasticBox& box, AxleForces forces, Movin
     throw InputError("contact patch", fmt::format("the patch ({:g} m x {:g} m) is larger than the box (x = {:g}..{:g} m, "
                                                   "y = {:g}..{:g} m)",
                                                   o.patch_length_m, o.patch_width_m, bx0, bx1, by0, by1));
-  for (int side = 0; side < 2; ++side) {
-    const double y0 = wheel_y_m(side) - 0.5 * o.patch_width_m, y1 = wheel_y_m(side) + 0.5 * o.patch_width_m;
-    const char* which = side == 0 ? "the wheel at y_path_m - track/2" : "the wheel at y_path_m + track/2";
-    if (road_given && (y0 < o.y_road_min_m - tol || y1 > o.y_road_max_m + tol))
-      throw InputError("contact patch",
-                       fmt::format("{}: its patch y = {:g}..{:g} m (y_path_m {:g}, track {:g} m, width {:g} m) leaves "
-                                   "the road strip y = {:g}..{:g} m",
-                                   which, y0, y1, o.y_path_m, o.track_width_m, o.patch_width_m, o.y_road_min_m,
-                                   o.y_road_max_m));
-    if (y0 < by0 - tol || y1 > by1 + tol)
-      throw InputError("contact patch",
-                       fmt::format("{}: its patch y = {:g}..{:g} m (y_path_m {:g}, track {:g} m, width {:g} m) leaves "
-                                   "the box y = {:g}..{:g} m",
-                                   which, y0, y1, o.y_path_m, o.track_width_m, o.patch_width_m, by0, by1));
+  // A wheel whose y is constant is checked now; one whose y varies, over the run (validate, nodal_forces).
+  for (std::size_t j = 0; j < forces_.n_wheels(); ++j) {
+    const auto& y = forces_.wheels[j].y_m;
+    if (std::all_of(y.begin(), y.end(), [&](double v) { return v == y.front(); })) check_y(j, o.y_path_m + y.front(), -1);
   }
   // ceil((N + 1) / 2) points integrate degree N exactly (2m - 1 >= N).
   gauss_legendre((g.order + 2) / 2, gl_x_, gl_w_);
+}
+
+std::string MovingTyreLoads::wheel_name(std::size_t j) const {
+  const auto& w = forces_.wheels.at(j);
+  if (forces_.per_wheel) return fmt::format("wheel {}", j + 1);
+  return fmt::format("axle {}'s wheel at y_path_m {} track/2", w.axle, w.y_m.empty() || w.y_m.front() < 0 ? "-" : "+");
 }
 
 std::pair<std::size_t, double> MovingTyreLoads::bracket(double t) const {
@@ -141,17 +144,45 @@ std::pair<std::size_t, double> MovingTyreLoads::bracket(double t) const {
   return {k, (t - ts[k]) / (ts[k + 1] - ts[k])};
 }
 
-void MovingTyreLoads::check_x(std::size_t axle, double x_box, double t) const {
+void MovingTyreLoads::check_x(std::size_t j, double x_box, double t) const {
   const BoxGrid& g = box_.grid();
   const double x0 = x_box - 0.5 * opt_.patch_length_m, x1 = x_box + 0.5 * opt_.patch_length_m;
   const double tol = 1e-9 * (g.x_m.back() - g.x_m.front());
-  if (x0 < g.x_m.front() - tol || x1 > g.x_m.back() + tol)
-    throw InputError(fmt::format("--forces x_axle{}_m", axle + 1),
-                     fmt::format("axle {}'s contact patch reaches x = {:g}..{:g} m at t = {:g} s (x_axle{}_m = {:g} m, "
-                                 "x_shift_m = {:g} m), outside the box x = {:g}..{:g} m: shorten the run, change "
-                                 "x_shift_m or the speed, or enlarge the box",
-                                 axle + 1, x0, x1, t, axle + 1, x_box - opt_.x_shift_m, opt_.x_shift_m, g.x_m.front(),
-                                 g.x_m.back()));
+  if (x0 >= g.x_m.front() - tol && x1 <= g.x_m.back() + tol) return;
+  const auto& w = forces_.wheels[j];
+  const std::string who = forces_.per_wheel ? fmt::format("wheel {}", j + 1) : fmt::format("axle {}", w.axle);
+  const std::string column = forces_.per_wheel ? fmt::format("x_wheel{}_m", j + 1) : fmt::format("x_axle{}_m", w.axle);
+  throw InputError("--forces " + column,
+                   fmt::format("{}'s contact patch reaches x = {:g}..{:g} m at t = {:g} s ({} = {:g} m, x_shift_m = {:g} "
+                               "m), outside the box x = {:g}..{:g} m: shorten the run, change x_shift_m or the speed, "
+                               "or enlarge the box",
+                               who, x0, x1, t, column, x_box - opt_.x_shift_m, opt_.x_shift_m, g.x_m.front(),
+                               g.x_m.back()));
+}
+
+void MovingTyreLoads::check_y(std::size_t j, double y_box, double t) const {
+  const MovingLoadOptions& o = opt_;
+  const BoxGrid& g = box_.grid();
+  const double bx0 = g.x_m.front(), bx1 = g.x_m.back(), by0 = g.y_m.front(), by1 = g.y_m.back();
+  const bool road_given = std::isfinite(o.y_road_min_m) || std::isfinite(o.y_road_max_m);
+  const double tol = 1e-9 * std::max(by1 - by0, bx1 - bx0);
+  const double y0 = y_box - 0.5 * o.patch_width_m, y1 = y_box + 0.5 * o.patch_width_m;
+  const bool off_road = road_given && (y0 < o.y_road_min_m - tol || y1 > o.y_road_max_m + tol);
+  const bool off_box = y0 < by0 - tol || y1 > by1 + tol;
+  if (!off_road && !off_box) return;
+  const std::string where = off_road ? fmt::format("the road strip y = {:g}..{:g} m", o.y_road_min_m, o.y_road_max_m)
+                                     : fmt::format("the box y = {:g}..{:g} m", by0, by1);
+  if (!forces_.per_wheel)
+    throw InputError("contact patch",
+                     fmt::format("the wheel at y_path_m {} track/2: its patch y = {:g}..{:g} m (y_path_m {:g}, track {:g} "
+                                 "m, width {:g} m) leaves {}",
+                                 y_box < o.y_path_m ? "-" : "+", y0, y1, o.y_path_m, forces_.track_width_m,
+                                 o.patch_width_m, where));
+  throw InputError(fmt::format("--forces y_wheel{}_m", j + 1),
+                   fmt::format("wheel {} (y = {:g} m in the vehicle frame{}): its patch y = {:g}..{:g} m (box y = "
+                               "y_path_m {:g} + the wheel's y; patch width {:g} m) leaves {}",
+                               j + 1, y_box - o.y_path_m, t >= 0 ? fmt::format(" at t = {:g} s", t) : std::string(),
+                               y0, y1, o.y_path_m, o.patch_width_m, where));
 }
 
 void MovingTyreLoads::validate(double t_begin, double t_end) const {
@@ -161,33 +192,42 @@ void MovingTyreLoads::validate(double t_begin, double t_end) const {
   if (t_begin < ts.front() - tol || t_end > ts.back() + tol)
     throw InputError("--forces", fmt::format("{} covers t = {:g}..{:g} s, the run needs t = {:g}..{:g} s",
                                              forces_.source, ts.front(), ts.back(), t_begin, t_end));
-  // x is piecewise linear in t: its extremes over [t_begin, t_end] are at the ends or at samples inside.
+  // x and y are piecewise linear in t: their extremes over [t_begin, t_end] are at the ends or at samples inside.
   std::vector<double> times{t_begin};
   for (double t : ts)
     if (t > t_begin && t < t_end) times.push_back(t);
   times.push_back(t_end);
   for (double t : times)
-    for (const auto& p : patches(t))
-      if (p.side == 0) check_x(p.axle, p.x_m, t);
+    for (const auto& p : patches(t)) check_x(p.wheel, p.x_m, t), check_y(p.wheel, p.y_m, t);
 }
 
 std::vector<WheelPatch> MovingTyreLoads::patches(double t) const {
   const auto [k, s] = bracket(t);
   std::vector<WheelPatch> out;
-  out.reserve(2 * forces_.n_axles());
-  for (std::size_t i = 0; i < forces_.n_axles(); ++i) {
-    const auto& a = forces_.axles[i];
-    const auto& F = opt_.load == LoadPart::total ? a.F_N : a.F_dynamic_N;
-    const double x = (1 - s) * a.x_m[k] + s * a.x_m[k + 1] + opt_.x_shift_m;
+  out.reserve(forces_.n_wheels());
+  for (std::size_t j = 0; j < forces_.n_wheels(); ++j) {
+    const auto& w = forces_.wheels[j];
+    const auto& F = opt_.load == LoadPart::total ? w.F_N : w.F_dynamic_N;
+    const double x = (1 - s) * w.x_m[k] + s * w.x_m[k + 1] + opt_.x_shift_m;
+    // A constant y is taken as it is (no rounding of the interpolation).
+    const double y = opt_.y_path_m + (w.y_m[k] == w.y_m[k + 1] ? w.y_m[k] : (1 - s) * w.y_m[k] + s * w.y_m[k + 1]);
     const double f = (1 - s) * F[k] + s * F[k + 1];
-    for (int side = 0; side < 2; ++side) out.push_back({i, side, x, wheel_y_m(side), 0.5 * f});
+    out.push_back({j, x, y, f});
   }
   return out;
 }
 
 void MovingTyreLoads::nodal_forces(double t, std::vector<std::pair<std::size_t, double>>& out) const {
-  for (const auto& p : patches(t)) {
-    if (p.side == 0) check_x(p.axle, p.x_m, t);
+  // A canonical order of the patches, front to rear (x descending) and at equal x from -y to +y (the order
+  // of an axle's two wheels before per-wheel files): the sums of the nodal forces over shared nodes, and so
+  // the run, are then bitwise the same however the file numbers its wheels.
+  auto ps = patches(t);
+  std::stable_sort(ps.begin(), ps.end(), [](const WheelPatch& a, const WheelPatch& b) {
+    return a.x_m != b.x_m ? a.x_m > b.x_m : a.y_m < b.y_m;
+  });
+  for (const auto& p : ps) {
+    check_x(p.wheel, p.x_m, t);
+    check_y(p.wheel, p.y_m, t);
     const double hl = 0.5 * opt_.patch_length_m, hw = 0.5 * opt_.patch_width_m;
     add_patch(p.x_m - hl, p.x_m + hl, p.y_m - hw, p.y_m + hw, p.force_N, out);
   }

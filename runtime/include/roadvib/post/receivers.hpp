@@ -24,7 +24,7 @@ struct PostOptions {
 
 struct ReceiverResult {
   std::string name;
-  std::optional<double> distance_m;    // from a name dNm / rNm (e.g. d8m, r2.5m)
+  std::optional<double> distance_m;    // from a name dNm / rNm (e.g. d8m, d-8m, r2.5m)
   std::vector<double> v_m_s[3];        // filtered vx, vy, vz
   double ppv_mm_s[3] = {0, 0, 0};      // per component
   double t_peak_component_s[3] = {0, 0, 0};
@@ -45,7 +45,8 @@ struct PostResult {
 /// Receiver names in column order (those with a NAME_vx_m_s column).
 std::vector<std::string> receiver_names(const Table& t);
 
-/// Distance from a receiver name "dNm" or "rNm" (N a decimal number), else nullopt.
+/// Distance from a receiver name "dNm" or "rNm" (N a decimal number; "d-Nm": -N, a receiver of the ground
+/// step on the vehicle's +y side), else nullopt.
 std::optional<double> distance_from_name(const std::string& name);
 
 /// Processes every receiver. Throws InputError naming the file and the column (missing t_s or velocity

@@ -1,8 +1,9 @@
-// Moving tyre loads on the spectral-element box: each axle's force history of the vehicle
-// step becomes a uniform pressure over two wheel contact patches (length along x, width along y) on the free
-// surface z = 0, left and right of the wheel path's centre line a track width apart, half the axle force each
-// (paper section 3; patch size and track width: the validation case's representative truck data). Forces
-// and axle positions are interpolated linearly in time between the file's samples.
+// Moving tyre loads on the spectral-element box: each wheel's force history of the vehicle step becomes a
+// uniform pressure over its contact patch (length along x, width along y) on the free surface z = 0, centred
+// at the wheel's own x and y (box y = y_path_m + the wheel's lateral position). A per-axle history is two
+// wheels a track width apart, half the axle force each (paper section 3; patch size and track width: the
+// validation case's representative truck data). Forces and wheel positions are interpolated linearly in time
+// between the file's samples.
 //
 // Consistent nodal forces: f_ab = -p \int_{patch ∩ element} l_a(xi(x)) l_b(eta(y)) dx dy on the element's top
 // face (z component, downward), the GLL Lagrange basis l of order N. The integrand is a product of two 1D
@@ -23,7 +24,7 @@
 
 namespace roadvib::sem {
 
-/// Which part of the contact force loads the ground: F_axle (static + dynamic, as in the paper) or
+/// Which part of the contact force loads the ground: F (static + dynamic, as in the paper) or
 /// F_dynamic only (no sustained weight, hence no drift of a box with dashpot borders).
 enum class LoadPart { total, dynamic };
 
@@ -34,9 +35,11 @@ const char* to_string(LoadPart p);
 struct MovingLoadOptions {
   double patch_length_m = 0.20;  ///< per wheel, along x (validation case)
   double patch_width_m = 0.25;   ///< per wheel, along y
-  double track_width_m = 2.0;    ///< wheel centre to wheel centre; wheels at y_path_m -+ track / 2
-  double y_path_m = 0;           ///< the wheel path's centre line (truck axis), y in the box
-  double x_shift_m = 0;          ///< box x = file x_axle{i}_m + x_shift_m (the box's x origin is the obstacle)
+  /// Wheel centre to wheel centre of per-axle histories (the AxleForces constructor only: wheels at
+  /// y_path_m -+ track / 2); a WheelForces' wheels carry their own y.
+  double track_width_m = 2.0;
+  double y_path_m = 0;           ///< the vehicle's centre line (truck axis), y in the box
+  double x_shift_m = 0;          ///< box x = file x + x_shift_m (the box's x origin is the obstacle)
   LoadPart load = LoadPart::total;
   /// The road strip (the patches must lie on it); infinite = the box's own y range.
   double y_road_min_m = -std::numeric_limits<double>::infinity();
@@ -45,29 +48,35 @@ struct MovingLoadOptions {
 
 /// One wheel's loaded patch at some time, box coordinates.
 struct WheelPatch {
-  std::size_t axle = 0;  ///< 0-based (axle 1 = 0)
-  int side = 0;          ///< 0: y_path - track / 2, 1: y_path + track / 2
+  std::size_t wheel = 0;    ///< 0-based index into MovingTyreLoads::forces().wheels
   double x_m = 0, y_m = 0;  ///< centre of the patch
-  double force_N = 0;    ///< downward force of this wheel (half the axle's chosen part)
+  double force_N = 0;       ///< downward force of this wheel (its chosen part)
 };
 
 class MovingTyreLoads {
  public:
-  /// Checks the options and the patches' y position against the road strip and the box (InputError
-  /// "contact patch", "track width", "road strip", "y_path_m", "x_shift_m"). Keeps a reference to `box`.
-  MovingTyreLoads(const ElasticBox& box, AxleForces forces, MovingLoadOptions options = {});
+  /// Checks the options and the y position of every wheel whose y is constant in time against the road
+  /// strip and the box (InputError "contact patch", "track width", "road strip", "y_path_m", "x_shift_m";
+  /// a wheel of a per-wheel file: "--forces y_wheel{j}_m", naming the wheel). Keeps a reference to `box`.
+  MovingTyreLoads(const ElasticBox& box, WheelForces forces, MovingLoadOptions options = {});
+  /// Per-axle histories: the wheels of wheels_from_axles(forces, options.track_width_m).
+  MovingTyreLoads(const ElasticBox& box, const AxleForces& forces, MovingLoadOptions options = {});
 
   /// Checks a run over [t_begin, t_end] (the times of the file): InputError("--forces") when the file does
-  /// not cover it (naming the covered and the needed range), InputError("--forces x_axle{i}_m") when a
-  /// patch leaves the box in x during it (naming where and when).
+  /// not cover it (naming the covered and the needed range); when a patch leaves the box in x during it,
+  /// InputError("--forces x_wheel{j}_m") naming the wheel, where and when ("--forces x_axle{i}_m" for a
+  /// wheel made from axle i); when a patch leaves the road strip or the box in y, as the constructor.
   void validate(double t_begin_s, double t_end_s) const;
 
-  /// The 2 n_axles wheel patches at time t (linear interpolation of x and force in time).
+  /// The wheel patches at time t, one per wheel in the order of forces().wheels (linear interpolation of
+  /// x, y and force in time).
   std::vector<WheelPatch> patches(double t_s) const;
 
   /// Appends the consistent nodal forces (dof, N) of all patches at time t: z components, negative
   /// (downward); a node shared by elements may appear more than once (ExplicitStepper::step sums them).
-  /// Throws like validate(t, t) when t is outside the file or a patch is outside the box.
+  /// The patches go in a canonical order (x descending, then y ascending), so that the same wheels numbered
+  /// differently give bitwise the same forces.
+  /// Throws like validate(t, t) when t is outside the file or a patch is outside the box or the road.
   void nodal_forces(double t_s, std::vector<std::pair<std::size_t, double>>& out) const;
 
   /// Appends the consistent nodal forces of one downward force F_N spread uniformly over the rectangle
@@ -76,18 +85,21 @@ class MovingTyreLoads {
                  std::vector<std::pair<std::size_t, double>>& out) const;
 
   const MovingLoadOptions& options() const { return opt_; }
-  const AxleForces& forces() const { return forces_; }
-  /// y of the centre of wheel `side` (0 or 1).
-  double wheel_y_m(int side) const { return opt_.y_path_m + (side == 0 ? -0.5 : 0.5) * opt_.track_width_m; }
+  const WheelForces& forces() const { return forces_; }
+  /// How messages name wheel `wheel` (0-based): "wheel 3", or "axle 2's wheel at y_path_m + track/2".
+  std::string wheel_name(std::size_t wheel) const;
 
  private:
   /// Index k and weight s with t = (1 - s) t_k + s t_{k+1}; InputError("--forces") outside the file.
   std::pair<std::size_t, double> bracket(double t_s) const;
-  /// InputError("--forces x_axle{i}_m") when axle `axle`'s patch centred at box x lies outside the box.
-  void check_x(std::size_t axle, double x_box_m, double t_s) const;
+  /// InputError naming the wheel's x column when its patch centred at box x lies outside the box.
+  void check_x(std::size_t wheel, double x_box_m, double t_s) const;
+  /// InputError naming the wheel (its y column; "contact patch" for a wheel of an axle) when its patch
+  /// centred at box y leaves the road strip or the box; `t_s` < 0: y is constant (no time in the message).
+  void check_y(std::size_t wheel, double y_box_m, double t_s) const;
 
   const ElasticBox& box_;
-  AxleForces forces_;
+  WheelForces forces_;
   MovingLoadOptions opt_;
   std::vector<double> gl_x_, gl_w_;  // Gauss-Legendre rule on [-1, 1] exact to degree >= N
 };
