@@ -1,11 +1,14 @@
 # Ground step of the paper's model on the spectral-element box: superposition of the moving load,
 # no drift under a standing load, patch test across the road-soil interface, no-road model = lamb's layered run,
 # ground_response bad input; the ground stage's per-wheel loads (mirror symmetry, per-axle = per-wheel file,
-# receivers on both sides); the free surface of the snapshots.
+# receivers on both sides); the 3D truck through both stages; the free surface of the snapshots.
 roadvib_add_gtest(test_sem_ground_model SOURCES test_ground_model.cpp LIBS roadvib_sem LABELS sem)
 roadvib_add_gtest(test_sem_surface_snapshot SOURCES test_surface_snapshot.cpp LIBS roadvib_sem LABELS sem)
 if(TARGET roadvib_stage_ground)
   roadvib_add_gtest(test_ground_stage_wheels SOURCES test_ground_stage_wheels.cpp LIBS roadvib_stage_ground LABELS sem)
+  # The 3D truck through both stages: mirror symmetry of the ground response, the one-sided pothole.
+  roadvib_add_gtest(test_truck_3d_ground SOURCES test_truck_3d_ground.cpp
+                    LIBS roadvib_stage_ground roadvib_stage_vehicle LABELS sem)
 endif()
 if(TARGET ground_response AND TARGET truck_over_bump)
   roadvib_add_gtest(test_ground_response_cli SOURCES test_ground_response_cli.cpp LIBS roadvib_common LABELS sem)
