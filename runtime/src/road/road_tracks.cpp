@@ -116,8 +116,7 @@ Road make_road(const ProfileSpec& spec, double track_spacing_m) {
 
   const std::string extent =
       whole_width ? std::string("across the whole width")
-                  : fmt::format("under the wheels whose centre has y in [{}, {}] m (vehicle frame, y to the left), "
-                                "flat road beside it",
+                  : fmt::format("under wheel centres at y in [{}, {}] m (y to the left), flat beside it",
                                 metres(road.y_from_m_), metres(road.y_to_m_));
   // The same road under every wheel: the profile's own description, as for a single wheel track.
   road.description_ = whole_width && !road.two_tracks_ ? road.inside_[0]->describe()

@@ -19,6 +19,21 @@ static std::string csv_field(std::string_view s) {
   return q + "\"";
 }
 
+/// A long road description on title lines of at most about 90 characters, broken between words.
+static std::string wrapped(const std::string& s) {
+  std::string out, line;
+  std::size_t p = 0;
+  while (p < s.size()) {
+    std::size_t q = s.find(' ', p);
+    if (q == std::string::npos) q = s.size();
+    const std::string word = s.substr(p, q - p);
+    if (!line.empty() && line.size() + 1 + word.size() > 90) out += line + "\n", line.clear();
+    line += (line.empty() ? "" : " ") + word;
+    p = q + 1;
+  }
+  return out + line;
+}
+
 void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   write_csv(out.file("contact_forces.csv"), r.result.contact);
   write_csv(out.file("body_motion.csv"), r.result.motion);
@@ -115,7 +130,7 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   }
   plot_png(out.file("contact_forces.png"),
            fmt::format("{} at {:g} km/h, {} tyre\n{}", r.model.name(), r.vcase.speed_kmh, r.vcase.tyre,
-                       r.prepared.road.describe()),
+                       wrapped(r.prepared.road.describe())),
            {total, dyn, road});
 }
 
