@@ -16,6 +16,10 @@ endif()
 option(ROADVIB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROADVIB_BUILD_MESHER "Build the CGAL ground mesher" ON)
 option(ROADVIB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# Vehicle models (cmake/RoadvibModels.cmake): every NAME.cpp of models/ and of the ROADVIB_USER_MODELS folders.
+option(ROADVIB_SHIPPED_MODELS "Generate the models of models/ (OFF: only those of ROADVIB_USER_MODELS)" ON)
+set(ROADVIB_USER_MODELS "" CACHE STRING
+    "Folders (a ;-list) whose every NAME.cpp is a vehicle model description (relative folders: from the source folder)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RoadvibWarnings)
@@ -54,7 +58,10 @@ endif()
 add_subdirectory(stages)
 add_subdirectory(examples)
 add_subdirectory(bench)
-if(ROADVIB_BUILD_TESTS)
+if(ROADVIB_BUILD_TESTS AND NOT ROADVIB_SHIPPED_MODELS)
+  # The suite runs the shipped models by name (the validation truck, the quarter car...).
+  message(STATUS "tests: not built, they need the shipped models (ROADVIB_SHIPPED_MODELS is OFF)")
+elseif(ROADVIB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -3,7 +3,7 @@
 # ${CMAKE_BINARY_DIR}/generated/roadvib/element_kernels/ (one S.cpp per shape, element_kernels.hpp, registry.cpp;
 # never edited, never committed) and compiled into the library roadvib_element_kernels, which implements
 # runtime/include/roadvib/fem/element_kernel.hpp. The target `models` regenerates them too; a change of
-# the description or of the generator (roadvib_codegen) regenerates automatically.
+# the description or of the generator (roadvib_codegen_elements) regenerates automatically.
 set(ROADVIB_ELEMENT_KERNELS_DIR ${CMAKE_BINARY_DIR}/generated/roadvib/element_kernels)
 if(NOT TARGET models)
   add_custom_target(models)
@@ -12,7 +12,7 @@ endif()
 function(roadvib_add_element_kernels description)
   cmake_parse_arguments(A "" "" "SHAPES" ${ARGN})
   add_executable(gen_element_kernels ${PROJECT_SOURCE_DIR}/elements/${description}.cpp)
-  target_link_libraries(gen_element_kernels PRIVATE roadvib_codegen)
+  target_link_libraries(gen_element_kernels PRIVATE roadvib_codegen_elements)
   roadvib_warnings(gen_element_kernels)
   set(outputs ${ROADVIB_ELEMENT_KERNELS_DIR}/element_kernels.hpp ${ROADVIB_ELEMENT_KERNELS_DIR}/registry.cpp)
   set(sources ${ROADVIB_ELEMENT_KERNELS_DIR}/registry.cpp)

@@ -10,6 +10,9 @@
 //   wrote results/validation/contact_forces.csv (+ body_motion.csv, parameters.csv, modes.csv,
 //   vehicle_summary.json, resolved_case.toml, contact_forces.png)
 //
+// `--list-models` lists the models of the build (one line each: description, coordinates, tyres),
+// `--list-params` the parameters of the one --model names.
+//
 // Every option can also come from a TOML case file (--case FILE): the keys are the option names in
 // snake_case (speed_kmh = 60.0, obstacle = "half-sine", ...), model parameters go in a [parameters] table.
 // The stage itself (schema and run) is stages/vehicle.
@@ -17,6 +20,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 
+#include "model_list.hpp"
 #include "roadvib/common/program.hpp"
 #include "vehicle_stage.hpp"
 
@@ -25,7 +29,7 @@ int main(int argc, char** argv) {
   stages::VehicleStageCase c;
   Schema schema("truck_over_bump", "vehicle");
   stages::vehicle_schema(schema, c);
-  bool list_params = false, quiet = false;
+  bool list_params = false, list_models = false, quiet = false;
   return stage_main(
       "truck_over_bump",
       "roadvib truck_over_bump: a vehicle crossing a road obstacle at constant speed (vehicle step).\n"
@@ -34,9 +38,13 @@ int main(int argc, char** argv) {
       argc, argv, schema,
       [&](CLI::App& app) {
         app.add_flag("--list-params", list_params, "list the model's parameters with defaults, units and status, then exit");
+        app.add_flag("--list-models", list_models,
+                     "list the models of this build (" + stages::model_names_text() +
+                         "), one line each: description, coordinates, tyres; then exit");
         app.add_flag("--no-progress", quiet, "no progress line");
       },
       [&] {
+        if (list_models) return std::printf("%s", stages::model_list().c_str()), 0;
         if (list_params) return std::printf("%s", stages::model_parameter_list(c.vehicle.model).c_str()), 0;
         c.vehicle.progress = !quiet;
         vehicle::ItemOrigin origin;

@@ -4,6 +4,10 @@
 // rotation (exact, no trigonometric simplification needed), residual by the virtual power principle
 //   r_j = sum_b (d v_G/d qd_j) . (m a_G - m g) + (d omega/d qd_j) . (I_G alpha + omega x I_G omega),
 // I_G = R I R^T the inertia at the centre of mass in the ground frame.
+// The energies follow a separate path: T = sum 1/2 m v_G.v_G + 1/2 w_b.I w_b, with the body-frame angular
+// velocity w_b = vee(R^T dR/dt) (Poisson's kinematic equation dR/dt = R [w_b]x), V = sum m g z_G; for
+// holonomic coordinates Lagrange's equations d/dt(dT/dqd_j) - dT/dq_j + dV/dq_j give the same r_j
+// (Goldstein, Classical Mechanics, sec. 1.4), which the tests check numerically.
 #include "roadvib/codegen/derive.hpp"
 
 namespace roadvib::codegen {
@@ -131,6 +135,21 @@ Derived derive(const ModelData& m) {
       const Vec3 dw = {k.omega[0].diff(qd), k.omega[1].diff(qd), k.omega[2].diff(qd)};
       d.residual[j] += dot(dv, force) + dot(dw, moment);
     }
+  }
+
+  // Energies (see the top of this file).
+  for (std::size_t ib = 0; ib < m.bodies.size(); ++ib) {
+    const auto& b = m.bodies[ib];
+    const auto& k = d.bodies[ib];
+    Mat3 Rdot;
+    for (int i = 0; i < 9; ++i) Rdot[i] = time_derivative(m, k.R[i]);
+    const Mat3 W = mul(transpose(k.R), Rdot);  // [w_b]x, skew-symmetric: W(2,1) = w_x, W(0,2) = w_y, W(1,0) = w_z
+    const Vec3 wb = {(W[2 + 3 * 1] - W[1 + 3 * 2]) / 2, (W[0 + 3 * 2] - W[2 + 3 * 0]) / 2,
+                     (W[1 + 3 * 0] - W[0 + 3 * 1]) / 2};
+    const Mat3 Ib = {b.inertia.xx, b.inertia.xy, b.inertia.xz, b.inertia.xy, b.inertia.yy,
+                     b.inertia.yz, b.inertia.xz, b.inertia.yz, b.inertia.zz};
+    d.kinetic += b.mass * dot(k.vel, k.vel) / 2 + dot(wb, mul(Ib, wb)) / 2;
+    d.potential += b.mass * g * k.pos[2];
   }
 
   // Jacobians of the free rows with respect to the free q, qd, qdd (symbolic).

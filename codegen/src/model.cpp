@@ -16,7 +16,8 @@ namespace {
 bool reserved(const std::string& n) {
   static const std::set<std::string> words = {"t", "q", "qd", "qdd", "r", "k", "F", "out", "p_", "qi",
                                               "qdi", "qddi", "sq", "cube", "ipow", "dr_dq", "dr_dqd",
-                                              "dr_dqdd", "std", "int", "double", "const", "return"};
+                                              "dr_dqdd", "kinetic_J", "potential_J", "std", "int", "double",
+                                              "const", "return"};
   static const std::regex temp("t[0-9]+");
   return words.count(n) || std::regex_match(n, temp) || n.rfind("q_", 0) == 0 || n.rfind("qd_", 0) == 0 ||
          n.rfind("qdd_", 0) == 0 || n.rfind("kParam", 0) == 0;
@@ -27,6 +28,8 @@ bool reserved(const std::string& n) {
 Model::Model(std::string name, std::string description, Loc loc) : d_(std::make_unique<ModelData>()) {
   d_->name = std::move(name);
   d_->description = std::move(description);
+  d_->file = loc.file_name();
+  d_->line = static_cast<int>(loc.line());
   ground_.reset(new Body("ground", -1, this));
   static const std::regex ident("[A-Za-z][A-Za-z0-9_]*");
   if (!std::regex_match(d_->name, ident)) error("model", "name '" + d_->name + "' is not a C++ identifier", loc);
@@ -41,7 +44,12 @@ Model::~Model() = default;
 const std::vector<std::string>& Model::errors() const { return d_->errors; }
 
 void Model::error(const std::string& item, const std::string& message, const Loc& loc) {
-  d_->errors.push_back(InputError(item, message, loc.file_name(), static_cast<int>(loc.line())).what());
+  error_at(item, message, loc.file_name(), static_cast<int>(loc.line()));
+}
+
+void Model::error_at(const std::string& item, const std::string& message, const std::string& file, int line) {
+  d_->errors.push_back(InputError(item, message, file, line).what());
+  d_->error_items.push_back({item, message, file, line});
 }
 
 bool Model::check_name(const std::string& kind, const std::string& name, const Loc& loc) {

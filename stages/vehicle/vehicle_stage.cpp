@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fstream>
 
+#include "model_list.hpp"
 #include "registry.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/output_dir.hpp"
@@ -14,10 +15,8 @@ namespace roadvib::stages {
 
 void vehicle_schema(Schema& s, VehicleStageCase& c) {
   auto& vc = c.vehicle;
-  std::string models;
-  for (const auto& m : models::model_names()) models += (models.empty() ? "" : ", ") + m;
   s.add("out", c.out, "output directory", "-");
-  s.add("model", vc.model, "vehicle model (" + models + ")");
+  s.add("model", vc.model, "vehicle model (" + model_names_text() + "; truck_over_bump --list-models describes them)");
   s.add("tyre", vc.tyre, "tyre model: point (point follower), disc (rolling rigid disc), cam (tandem elliptical cams)");
   s.add("speed_kmh", vc.speed_kmh, "constant forward speed, km/h", "speed_km_h");
   s.add("x0_m", vc.x0_m, "front axle position at t = 0, m (default: the model's x0_m)");

@@ -17,10 +17,10 @@ bool any_contains(const std::vector<std::string>& v, const std::string& a, const
   return false;
 }
 
-int run_main(Model& m, const fs::path& dir) {
-  std::string a0 = "gen_bad", a1 = "--out-dir", a2 = dir.string();
-  char* argv[] = {a0.data(), a1.data(), a2.data(), nullptr};
-  return m.main(3, argv);
+int run_main(Model& m, const fs::path& dir, const std::string& description_file = {}) {
+  std::string a0 = "gen_bad", a1 = "--out-dir", a2 = dir.string(), a3 = "--description-file", a4 = description_file;
+  char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), a4.data(), nullptr};
+  return m.main(description_file.empty() ? 3 : 5, argv);
 }
 
 TEST(DescriptionErrors, EachIsReportedWithItemFileAndLine) {
@@ -82,6 +82,37 @@ TEST(DescriptionErrors, ModelWithoutFreeCoordinateRefusesToGenerate) {
   EXPECT_NE(run_main(m, dir), 0);
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("has no free coordinate"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// The build passes the description's real path: the description's own lines are reported under it (the
+// compiler's spelling of the file, e.g. relative under ccache, is not what a user opens), and the model's
+// name must be the file's name.
+TEST(DescriptionErrors, MessagesNameTheDescriptionFileTheBuildGave) {
+  Model m("bad3", "a mistake in a user folder");
+  auto z = m.free("z_m", "m");
+  m.body("b", -1.0, Inertia::diagonal(0, 0, 0), m.ground(), Transform::translate(0, 0, z));
+  const int line = __LINE__ - 1;
+  const fs::path dir = fs::temp_directory_path() / "roadvib_codegen_bad3";
+  fs::remove_all(dir);
+  testing::internal::CaptureStderr();
+  EXPECT_NE(run_main(m, dir, "/home/user/my models/bad3.cpp"), 0);
+  std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("/home/user/my models/bad3.cpp:" + std::to_string(line) + ": body 'b'"), std::string::npos) << err;
+  EXPECT_EQ(err.find("test_description_errors.cpp"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir));
+
+  Model ok("ok3", "named unlike its file");
+  auto mass = ok.parameter("m_kg", 1.0, "kg", "mass", "representative");
+  auto z3 = ok.free("z_m", "m");
+  ok.body("b", mass, Inertia::diagonal(0, 0, 0), ok.ground(), Transform::translate(0, 0, z3));
+  testing::internal::CaptureStderr();
+  EXPECT_NE(run_main(ok, dir, "/u/my_ok3.cpp"), 0);
+  err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("/u/my_ok3.cpp:"), std::string::npos) << err;
+  EXPECT_NE(err.find("model 'ok3': the description file is my_ok3.cpp: the model's name must be its file name, 'my_ok3'"),
+            std::string::npos)
+      << err;
   EXPECT_FALSE(fs::exists(dir));
 }
 

@@ -13,4 +13,4 @@ target_compile_definitions(test_element_kernels_regeneration PRIVATE
 add_dependencies(test_element_kernels_regeneration gen_element_kernels generate_element_kernels)
 
 # The generator's own checks of element definitions.
-roadvib_add_gtest(test_element_kernels_definitions SOURCES test_definition_errors.cpp LIBS roadvib_codegen LABELS fem codegen)
+roadvib_add_gtest(test_element_kernels_definitions SOURCES test_definition_errors.cpp LIBS roadvib_codegen_elements LABELS fem codegen)

@@ -10,4 +10,8 @@ if(TARGET validation AND TARGET sensitivity)
                                POSTPROCESS_EXE="$<TARGET_FILE:postprocess>" CASE_REFERENCE_EXE="$<TARGET_FILE:case_reference>")
     add_dependencies(${t} validation sensitivity ground_response postprocess case_reference)
   endforeach()
+  # The case-file reference lists the build's vehicle models: docs/ holds the one of the shipped models only.
+  if(ROADVIB_USER_MODELS)
+    target_compile_definitions(test_case_reference PRIVATE ROADVIB_WITH_USER_MODELS)
+  endif()
 endif()

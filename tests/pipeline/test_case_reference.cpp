@@ -9,8 +9,11 @@ using namespace roadvib_test;
 TEST(CaseReference, DocumentIsCurrent) {
   std::string generated;
   ASSERT_EQ(run(std::string(CASE_REFERENCE_EXE), generated), 0) << generated;
+#ifndef ROADVIB_WITH_USER_MODELS
+  // The `model` key's help lists the models of the build: a description added to models/ changes it.
   EXPECT_EQ(slurp(fs::path(ROADVIB_SOURCE_DIR) / "docs" / "case-reference.md"), generated)
       << "docs/case-reference.md is stale: cmake --build --preset default --target case_reference_doc";
+#endif
   for (const char* k : {"| `fmax_hz` |", "| `speed_km_h` |", "`[vehicle.parameters]`", "| `highpass_hz` |", "### ground_response"})
     EXPECT_NE(generated.find(k), std::string::npos) << k;
 }

@@ -1,4 +1,5 @@
-// truck_over_bump as a user runs it: the contact_forces.csv contract, and bad input (unknown parameter or
+// truck_over_bump as a user runs it: the contact_forces.csv contract, --list-models (every model of the
+// registry, one line each, from the models themselves), and bad input (unknown parameter or
 // key, negative mass or stiffness, v <= 0, zero-length obstacle, profile with x not increasing): each an
 // error naming the item, a non-zero exit, and no output directory left behind.
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "registry.hpp"
 #include "roadvib/common/csv.hpp"
 
 namespace fs = std::filesystem;
@@ -91,4 +93,50 @@ TEST(TruckOverBumpCli, RejectsBadInput) {
   expect_rejected("--case " + (dir / "case2.toml").string(), "k_bogus_N_m", "unknown_param_toml");
   expect_rejected("--case " + (dir / "case2.toml").string(), "case2.toml:4", "unknown_param_toml_line");
   fs::remove_all(dir);
+}
+
+TEST(TruckOverBumpCli, ListModelsDescribesEveryModelOfTheRegistry) {
+  CliRun r = run("--list-models");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::vector<std::string> lines;
+  for (std::size_t a = 0, b; a < r.output.size(); a = b + 1) {
+    b = r.output.find('\n', a);
+    if (b == std::string::npos) b = r.output.size();
+    if (b > a) lines.push_back(r.output.substr(a, b - a));
+  }
+  const auto names = roadvib::models::model_names();
+  ASSERT_EQ(lines.size(), names.size()) << r.output;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& line = lines[i];
+    SCOPED_TRACE(line);
+    const auto m = roadvib::models::make_model(names[i]);
+    EXPECT_EQ(line.rfind(names[i] + " ", 0), 0u);
+    // The description on one line: the first words of the model's own, cut with "..." if long.
+    const std::string desc(m->description());
+    EXPECT_NE(line.find(desc.substr(0, std::min<std::size_t>(desc.size(), 30))), std::string::npos);
+    EXPECT_EQ(desc.size() > 80, line.find("... | free: ") != std::string::npos);
+    std::string free, imposed;
+    for (const auto& c : m->coordinates()) {
+      std::string& list = c.imposed ? imposed : free;
+      list += (list.empty() ? "" : ", ") + std::string(c.name);
+    }
+    EXPECT_NE(line.find("| free: " + free + " | imposed: " + (imposed.empty() ? "none" : imposed) + " |"), std::string::npos);
+    std::string centres;
+    int tyres = 0;
+    for (const auto& fe : m->force_elements())
+      if (fe.type == "tyre") {
+        ++tyres;
+        centres += (centres.empty() ? "" : ", ") + std::string(m->points()[fe.point_a].name);
+      }
+    EXPECT_NE(line.find("| tyres: " + std::to_string(tyres) + (tyres ? " at " + centres : std::string(" ("))), std::string::npos);
+  }
+  // The shipped planar models: every tyre a whole axle; the pendulum has no wheel at all.
+  EXPECT_NE(r.output.find("truck_2d"), std::string::npos);
+  for (const auto& line : lines) {
+    if (line.rfind("truck_2d ", 0) == 0 || line.rfind("truck_3axle_2d ", 0) == 0) {
+      EXPECT_NE(line.find("(planar: each tyre stands for two wheels)"), std::string::npos) << line;
+    } else if (line.rfind("pendulum ", 0) == 0) {
+      EXPECT_NE(line.find("tyres: 0 (no wheel"), std::string::npos) << line;
+    }
+  }
 }

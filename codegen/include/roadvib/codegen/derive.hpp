@@ -1,6 +1,7 @@
 // Symbolic derivation of a model (EasyDyn's virtual power principle; Verlinden, Ben Fekih and Kouroussis 2013):
 // body kinematics along the chain of transformations, the residual r = M q'' + h (gravity in h) for
-// every coordinate, its Jacobians for the free rows, point kinematics, and the imposed schedule.
+// every coordinate, its Jacobians for the free rows, point kinematics, the imposed schedule, and the
+// kinetic and gravity potential energies (a second path to the same equations, for the tests).
 // Every coordinate (free and imposed) is a symbol q_j with velocity qd_j and acceleration qdd_j.
 #pragma once
 
@@ -35,6 +36,9 @@ struct Derived {
   std::vector<GiNaC::ex> dr_dq, dr_dqd, dr_dqdd;  // n_free x n_free, column-major
   std::vector<GiNaC::ex> imposed_q, imposed_qd, imposed_qdd;  // n_imposed, functions of t
   std::vector<PointExprs> points;
+  // T = sum_b 1/2 m v_G.v_G + 1/2 w_b.I_b w_b with the body-frame angular velocity w_b taken from
+  // R^T dR/dt (not from the per-rotation accumulation the residual uses); V = sum_b m g z_G.
+  GiNaC::ex kinetic = 0, potential = 0;
   GiNaC::realsymbol F[3] = {GiNaC::realsymbol("F0"), GiNaC::realsymbol("F1"), GiNaC::realsymbol("F2")};
 };
 

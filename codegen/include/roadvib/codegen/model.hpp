@@ -117,6 +117,8 @@ class Model {
   double default_value(const Expr& e) const;
 
   /// Command line: --out-dir DIR (required). Derives, prints a summary, writes DIR/NAME.hpp and DIR/NAME.cpp.
+  /// --description-file PATH (the build passes it): the description's real path, named in the error
+  /// messages instead of the compiler's spelling of it; its file name must be NAME.cpp.
   /// Returns the process exit status: 0, or 1 after printing every description error.
   int main(int argc, char** argv);
 
@@ -126,6 +128,7 @@ class Model {
 
  private:
   void error(const std::string& item, const std::string& message, const Loc& loc);
+  void error_at(const std::string& item, const std::string& message, const std::string& file, int line);
   bool check_name(const std::string& kind, const std::string& name, const Loc& loc);
   bool check_symbols(const std::string& item, const Expr& e, bool coords, bool time, const Loc& loc);
   int find_point(const std::string& item, const std::string& point, const Loc& loc);

@@ -44,15 +44,24 @@ struct ForceDef {
   int stiffness_param, damping_param, length_param;  // -1 where unused
 };
 
+/// A description error as recorded (formatted as "FILE:LINE: ITEM: MESSAGE" by Model::errors()).
+struct DescriptionError {
+  std::string item, message, file;
+  int line;
+};
+
 struct ModelData {
   std::string name, description;
+  std::string file;  // the description file as the compiler named it (the Model's construction site)
+  int line = 0;      // the line of the Model's construction
   GiNaC::realsymbol t{"t"};
   std::vector<ParameterDef> params;
   std::vector<CoordinateDef> free, imposed;  // all coordinates: free[0..nf), then imposed
   std::vector<BodyDef> bodies;
   std::vector<PointDef> points;
   std::vector<ForceDef> forces;
-  std::vector<std::string> errors;
+  std::vector<std::string> errors;           // formatted, in the order found
+  std::vector<DescriptionError> error_items;  // the same errors, unformatted (main() may rename the file)
 
   int n_free() const { return static_cast<int>(free.size()); }
   int n_imposed() const { return static_cast<int>(imposed.size()); }

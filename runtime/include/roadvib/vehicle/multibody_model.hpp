@@ -114,6 +114,14 @@ class MultibodyModel {
   virtual void point_force_stiffness(int k, double t, const double* q, const double F[3],
                                      double* out) const = 0;
 
+  /// Kinetic energy of the bodies, J: sum of 1/2 m v_G.v_G + 1/2 w.I_G w over the bodies, for full
+  /// vectors q, qd. Generated from the body kinematics along a path separate from residual() (the angular
+  /// velocity from R^T dR/dt), so that Lagrange's equations check the residual:
+  ///   r_j = d/dt(dT/dqd_j) - dT/dq_j + dV/dq_j.
+  virtual double kinetic_energy(double t, const double* q, const double* qd) const = 0;
+  /// Gravity potential energy of the bodies, J: sum of m g z_G (force elements not included).
+  virtual double potential_energy(double t, const double* q) const = 0;
+
   /// Index of the parameter / coordinate / point of that name, or -1.
   int parameter_index(std::string_view n) const {
     auto info = parameter_info();
