@@ -1,11 +1,12 @@
 # cmake -P script of the test user_models.one_file_is_one_model (see CMakeLists.txt here). Inputs (-D):
 # SOURCE_DIR, SCRATCH (emptied first), GENERATOR, MAKE_PROGRAM, CXX_COMPILER, LAUNCHER ('|'-separated,
 # may be empty), BUILD_TYPE.
-#  1. models/quarter_car.cpp copied as SCRATCH/my_models/my_quarter_car.cpp, its Model renamed my_quarter_car;
+#  1. the README walk-through's description examples/user_models/delivery_van.cpp copied into SCRATCH/my_models;
 #  2. a scratch build configured with -DROADVIB_USER_MODELS=SCRATCH/my_models -DROADVIB_SHIPPED_MODELS=OFF,
 #     only truck_over_bump built: its libraries must not include the ground, SEM, FEM, mesher or
 #     post-processing ones;
-#  3. truck_over_bump --model my_quarter_car runs and writes its contact forces; --list-models and --help
+#  3. truck_over_bump --model delivery_van runs (over a pothole under its left wheels) and writes its
+#     per-wheel contact forces; --list-models and --help
 #     list the user model (and only it); a shipped model is unknown there;
 #  4. configure errors: the same name in models/ and in a user folder (both files named), a file name that
 #     is not a C++ identifier;
@@ -82,13 +83,14 @@ file(REMOVE_RECURSE ${SCRATCH})
 file(MAKE_DIRECTORY ${SCRATCH}/my_models)
 snapshot(before)
 
-# 1. The user's description: the quarter car under another name.
+# 1. The user's description: the README walk-through's van, as the user would save it.
+file(COPY ${SOURCE_DIR}/examples/user_models/delivery_van.cpp DESTINATION ${SCRATCH}/my_models)
+# The configure-error checks below use the quarter car (a shipped name) and a renamed copy of it.
 file(READ ${SOURCE_DIR}/models/quarter_car.cpp desc)
 string(REPLACE "Model m(\"quarter_car\"" "Model m(\"my_quarter_car\"" renamed "${desc}")
 if(renamed STREQUAL desc)
   fail("models/quarter_car.cpp no longer constructs Model m(\"quarter_car\", ...): update this test")
 endif()
-file(WRITE ${SCRATCH}/my_models/my_quarter_car.cpp "${renamed}")
 
 set(common -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DROADVIB_BUILD_TESTS=OFF -DROADVIB_BUILD_MESHER=OFF)
 if(MAKE_PROGRAM)
@@ -106,7 +108,7 @@ endif()
 set(build ${SCRATCH}/build)
 run(configure conf COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} ${common}
     -DROADVIB_SHIPPED_MODELS=OFF -DROADVIB_USER_MODELS=${SCRATCH}/my_models)
-expect_in("${conf}" "vehicle models: my_quarter_car\n" "configure")
+expect_in("${conf}" "vehicle models: delivery_van\n" "configure")
 run(build out COMMAND ${CMAKE_COMMAND} --build ${build} --target truck_over_bump --parallel 2)
 file(GLOB_RECURSE libs RELATIVE ${build} ${build}/*.a)
 list(SORT libs)
@@ -119,7 +121,7 @@ foreach(lib ${libs})
     endif()
   endforeach()
 endforeach()
-expect_in("${libs}" "models/libroadvib_model_my_quarter_car.a" "libraries")
+expect_in("${libs}" "models/libroadvib_model_delivery_van.a" "libraries")
 if(GENERATOR STREQUAL "Ninja")
   run(ninja_query q COMMAND ${MAKE_PROGRAM} -C ${build} -t query examples/truck_over_bump)
   foreach(heavy sem fem hemisphere mesher post CGAL)
@@ -131,27 +133,30 @@ endif()
 
 # 3. Run it.
 set(exe ${build}/examples/truck_over_bump)
-run(run_user_model out COMMAND ${exe} --model my_quarter_car --no-progress --out ${SCRATCH}/run)
+run(run_user_model out COMMAND ${exe} --model delivery_van --obstacle pothole --obstacle-y-from-m 0 --no-progress
+    --out ${SCRATCH}/run)
 if(NOT EXISTS ${SCRATCH}/run/contact_forces.csv)
-  fail("truck_over_bump --model my_quarter_car wrote no contact_forces.csv:\n${out}")
+  fail("truck_over_bump --model delivery_van wrote no contact_forces.csv:\n${out}")
 endif()
 file(STRINGS ${SCRATCH}/run/contact_forces.csv head LIMIT_COUNT 1)
-expect_in("${head}" "F_axle1_N" "contact_forces.csv header")
+expect_in("${head}" "F_axle2_N" "contact_forces.csv header")
+expect_in("${head}" "y_wheel4_m,F_static_wheel4_N,F_dynamic_wheel4_N,F_wheel4_N" "contact_forces.csv header")
+expect_in("${out}" "wheel 1 (axle 1, y = +0.850 m)" "the van's wheels")
 run(list_models listed COMMAND ${exe} --list-models)
 string(REGEX MATCHALL "[^\n]+" lines "${listed}")
 list(LENGTH lines n)
 if(NOT n EQUAL 1)
   fail("--list-models: expected one line (the user model only):\n${listed}")
 endif()
-expect_in("${listed}" "my_quarter_car  Quarter car" "--list-models")
-expect_in("${listed}" "free: z_sprung_m, z_unsprung_m | imposed: x_m, phi_wheel_rad | tyres: 1 at axle1_centre" "--list-models")
+expect_in("${listed}" "delivery_van  Delivery van, 3D" "--list-models")
+expect_in("${listed}" "imposed: x_m, phi_spin_rad | tyres: 4 at front_left_centre, front_right_centre" "--list-models")
 run(help helped COMMAND ${exe} --help)
-expect_in("${helped}" "vehicle model (my_quarter_car;" "--help")
+expect_in("${helped}" "vehicle model (delivery_van;" "--help")
 run(unknown_model out ALLOW_FAIL COMMAND ${exe} --model quarter_car --no-progress --out ${SCRATCH}/run2)
 if(out_rc EQUAL 0 OR EXISTS ${SCRATCH}/run2)
   fail("--model quarter_car must fail in a build without the shipped models:\n${out}")
 endif()
-expect_in("${out}" "unknown model 'quarter_car' (known: my_quarter_car;" "unknown model")
+expect_in("${out}" "unknown model 'quarter_car' (known: delivery_van;" "unknown model")
 
 # 4. Configure errors (they stop the configure in models/, before anything is built).
 file(MAKE_DIRECTORY ${SCRATCH}/dup_models ${SCRATCH}/bad_models)
