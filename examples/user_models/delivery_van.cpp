@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   auto Iw = m.parameter("I_wheel_kg_m2", 1.2, "kg m^2", "spin moment of inertia per wheel", rep);
   auto kf = m.parameter("k_susp_front_N_m", k_front, "N/m", "front suspension stiffness per wheel", rep);
   auto kr = m.parameter("k_susp_rear_N_m", k_rear, "N/m", "rear suspension stiffness per wheel", rep);
-  auto cf = m.parameter("c_susp_front_N_s_m", 4e3, "N s/m", "front suspension damping per wheel", rep);
-  auto cr = m.parameter("c_susp_rear_N_s_m", 5e3, "N s/m", "rear suspension damping per wheel", rep);
+  auto cf = m.parameter("c_susp_front_N_s_m", 2.0e3, "N s/m", "front suspension damping per wheel", rep);
+  auto cr = m.parameter("c_susp_rear_N_s_m", 2.5e3, "N s/m", "rear suspension damping per wheel", rep);
   auto lf = m.parameter("l_susp_front_m", cg_height + load_front / k_front, "m", "front spring free length", rep);
   auto lr = m.parameter("l_susp_rear_m", cg_height + load_rear / k_rear, "m", "rear spring free length", rep);
   auto kt = m.parameter("k_tyre_N_m", 300e3, "N/m", "tyre radial stiffness", rep);

@@ -15,3 +15,8 @@ add_test(NAME user_models.one_file_is_one_model
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_user_model.cmake)
 set_tests_properties(user_models.one_file_is_one_model PROPERTIES LABELS "slow;configure;models" TIMEOUT 1800)
+
+# The README's walk-through shows that same description file verbatim (and under 80 lines).
+add_test(NAME user_models.readme_walkthrough_is_current
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_walkthrough.cmake)
+set_tests_properties(user_models.readme_walkthrough_is_current PROPERTIES LABELS "models")
