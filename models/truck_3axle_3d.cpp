@@ -10,6 +10,7 @@
 #include <string>
 
 #include "roadvib/codegen/model.hpp"
+#include "roadvib/codegen/parts.hpp"
 
 int main(int argc, char** argv) {
   using namespace roadvib::codegen;
@@ -100,13 +101,14 @@ int main(int argc, char** argv) {
                         Transform::translate(a - L, st23 / 2, 0) * Transform::rot_y(thl));
   auto& beam_r = m.body("bogie_right", mbeam, Inertia::diagonal(Ibeam_x, Ibeam, Ibeam), body,
                         Transform::translate(a - L, -st23 / 2, 0) * Transform::rot_y(thr));
-  m.point("susp1_left_top", body, {a, st1 / 2, 0});
-  m.point("susp1_right_top", body, {a, -st1 / 2, 0});
-  m.point("susp2_left_top", beam_l, {s / 2, 0, 0});  // front end of the beam, over axle 2
-  m.point("susp2_right_top", beam_r, {s / 2, 0, 0});
-  m.point("susp3_left_top", beam_l, {-s / 2, 0, 0});  // rear end, over axle 3
-  m.point("susp3_right_top", beam_r, {-s / 2, 0, 0});
-  const Expr seat[3] = {st1 / 2, st23 / 2, st23 / 2};
+  // Upper mounts: the front axle's on the body, the tandem's at the beams' ends (front end over axle 2).
+  spring_mounts(m, body, "1", a, st1);
+  for (const auto& [n, end] : {std::pair{"2", s / 2}, std::pair{"3", -s / 2}}) {
+    m.point(std::string("susp") + n + "_left_top", beam_l, {end, 0, 0});
+    m.point(std::string("susp") + n + "_right_top", beam_r, {end, 0, 0});
+  }
+  const Expr spring_track[3] = {st1, st23, st23};
+  // The axles front to rear (beam and wheels spinning together) with their suspensions and tyres.
   for (int i = 0; i < 3; ++i) {
     const std::string n = std::to_string(i + 1);
     auto spin = m.imposed("phi_wheel" + n + "_rad", "rad", (x - x0) / R0);
@@ -114,32 +116,12 @@ int main(int argc, char** argv) {
     auto Ii = m.parameter("I_wheel" + n + "_kg_m2", Iw[i], "kg m^2", "spin moment of inertia of the wheels of axle " + n, rep);
     auto Iri = m.parameter("I_roll_axle" + n + "_kg_m2", Iroll_axle[i], "kg m^2",
                            "roll (and yaw) moment of inertia of axle " + n + " with its wheels", rep);
-    // The axle spins with its wheels; equal roll and yaw inertias keep the kinetic energy independent
-    // of the spin angle.
-    auto& axle = m.body("axle" + n, mi, Inertia::diagonal(Iri, Ii, Iri), m.ground(),
-                        Transform::translate(xa[i], 0, R0 + z[i]) * Transform::rot_x(ph[i]) * Transform::rot_y(spin));
-    m.point("susp" + n + "_left_seat", axle, {0, seat[i], 0});
-    m.point("susp" + n + "_right_seat", axle, {0, -seat[i], 0});
-    m.point("wheel" + n + "_left_centre", axle, {0, track[i] / 2, 0});
-    m.point("wheel" + n + "_right_centre", axle, {0, -track[i] / 2, 0});
-  }
-  for (int i = 0; i < 3; ++i) {
-    const std::string n = std::to_string(i + 1);
     auto k = m.parameter("k_susp" + n + "_per_side_N_m", ks[i], "N/m", "suspension stiffness of axle " + n + " per side", rep);
     auto c = m.parameter("c_susp" + n + "_per_side_N_s_m", cs[i], "N s/m", "suspension damping of axle " + n + " per side", rep);
-    const Expr& l = i == 0 ? l1p : l23p;
-    for (const char* side : {"left", "right"})
-      m.spring_damper("suspension" + n + "_" + side, "susp" + n + "_" + side + "_top", "susp" + n + "_" + side + "_seat",
-                      k, c, l);
-  }
-  // Tyres front to rear, within an axle left (+y) then right (-y).
-  for (int i = 0; i < 3; ++i) {
-    const std::string n = std::to_string(i + 1);
-    auto k = m.parameter("k_tyre" + n + "_per_side_N_m", kt[i], "N/m",
-                         "tyre radial stiffness of axle " + n + " per side" + (i ? " (dual pair as one)" : ""), rep);
-    auto c = m.parameter("c_tyre" + n + "_per_side_N_s_m", ct[i], "N s/m", "tyre radial damping of axle " + n + " per side", rep);
-    m.tyre("tyre" + n + "_left", "wheel" + n + "_left_centre", k, c, R0);
-    m.tyre("tyre" + n + "_right", "wheel" + n + "_right_centre", k, c, R0);
+    auto kti = m.parameter("k_tyre" + n + "_per_side_N_m", kt[i], "N/m",
+                           "tyre radial stiffness of axle " + n + " per side" + (i ? " (dual pair as one)" : ""), rep);
+    auto cti = m.parameter("c_tyre" + n + "_per_side_N_s_m", ct[i], "N s/m", "tyre radial damping of axle " + n + " per side", rep);
+    rigid_axle(m, {n, xa[i], z[i], ph[i], spin, mi, Ii, Iri, spring_track[i], track[i], k, c, i == 0 ? l1p : l23p, kti, cti, R0});
   }
   return m.main(argc, argv);
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "roadvib/codegen/model.hpp"
+#include "roadvib/codegen/parts.hpp"
 
 int main(int argc, char** argv) {
   using namespace roadvib::codegen;
@@ -92,33 +93,11 @@ int main(int argc, char** argv) {
 
   auto& body = m.body("body", mb, Inertia::diagonal(Ir, Ip, Iy), m.ground(),
                       Transform::translate(x - a, 0, R0 + h + zb) * Transform::rot_y(th) * Transform::rot_x(phb));
-  // Each axle spins with its wheels about its own y axis; with equal roll and yaw inertias the kinetic
-  // energy does not depend on the spin angle (the axle is one body: beam and wheels).
-  auto& axle1 = m.body("axle1", m1, Inertia::diagonal(Ir1, I1, Ir1), m.ground(),
-                       Transform::translate(x, 0, R0 + z1) * Transform::rot_x(ph1) * Transform::rot_y(w1));
-  auto& axle2 = m.body("axle2", m2, Inertia::diagonal(Ir2, I2, Ir2), m.ground(),
-                       Transform::translate(x - L, 0, R0 + z2) * Transform::rot_x(ph2) * Transform::rot_y(w2));
-  // Suspension mounts on the body at centre-of-gravity height above each axle end's spring seat.
-  m.point("susp1_left_top", body, {a, s1 / 2, 0});
-  m.point("susp1_right_top", body, {a, -s1 / 2, 0});
-  m.point("susp2_left_top", body, {-(L - a), s2 / 2, 0});
-  m.point("susp2_right_top", body, {-(L - a), -s2 / 2, 0});
-  m.point("susp1_left_seat", axle1, {0, s1 / 2, 0});
-  m.point("susp1_right_seat", axle1, {0, -s1 / 2, 0});
-  m.point("susp2_left_seat", axle2, {0, s2 / 2, 0});
-  m.point("susp2_right_seat", axle2, {0, -s2 / 2, 0});
-  m.point("wheel1_left_centre", axle1, {0, tw / 2, 0});
-  m.point("wheel1_right_centre", axle1, {0, -tw / 2, 0});
-  m.point("wheel2_left_centre", axle2, {0, tw / 2, 0});
-  m.point("wheel2_right_centre", axle2, {0, -tw / 2, 0});
-  m.spring_damper("suspension1_left", "susp1_left_top", "susp1_left_seat", ks1, cs1, l1);
-  m.spring_damper("suspension1_right", "susp1_right_top", "susp1_right_seat", ks1, cs1, l1);
-  m.spring_damper("suspension2_left", "susp2_left_top", "susp2_left_seat", ks2, cs2, l2);
-  m.spring_damper("suspension2_right", "susp2_right_top", "susp2_right_seat", ks2, cs2, l2);
-  // Tyres front to rear, within an axle left (+y) then right (-y).
-  m.tyre("tyre1_left", "wheel1_left_centre", kt1, ct1, R0);
-  m.tyre("tyre1_right", "wheel1_right_centre", kt1, ct1, R0);
-  m.tyre("tyre2_left", "wheel2_left_centre", kt2, ct2, R0);
-  m.tyre("tyre2_right", "wheel2_right_centre", kt2, ct2, R0);
+  // Suspension mounts on the body at centre-of-gravity height above each axle's spring seats; the axles
+  // (beam and wheels spinning together) with their suspensions and tyres, front to rear.
+  spring_mounts(m, body, "1", a, s1);
+  spring_mounts(m, body, "2", -(L - a), s2);
+  rigid_axle(m, {"1", x, z1, ph1, w1, m1, I1, Ir1, s1, tw, ks1, cs1, l1, kt1, ct1, R0});
+  rigid_axle(m, {"2", x - L, z2, ph2, w2, m2, I2, Ir2, s2, tw, ks2, cs2, l2, kt2, ct2, R0});
   return m.main(argc, argv);
 }

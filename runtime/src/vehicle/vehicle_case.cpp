@@ -67,7 +67,9 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
   }
   for (std::size_t i = 0; i < info.size(); ++i) {
     check_parameter(info[i], values[i], where("parameters." + std::string(info[i].name)));
-    if (info[i].status == "representative" && !c.parameters.count(std::string(info[i].name)))
+    // The speed always comes from the case (speed_kmh), x0_m when the case gives it: neither is the model's default.
+    const bool set_by_case = info[i].name == "speed_m_s" || (info[i].name == "x0_m" && c.x0_m);
+    if (info[i].status == "representative" && !set_by_case && !c.parameters.count(std::string(info[i].name)))
       pv.representative.emplace_back(info[i].name);
   }
   if (!(c.dt_s > 0)) throw InputError("--dt-s", fmt::format("must be > 0, got {:g}", c.dt_s));
