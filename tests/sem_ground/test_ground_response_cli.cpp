@@ -1,5 +1,6 @@
 // The `ground_response` executable: bad input (a force file that does not cover the run, a force file with a
-// missing column, a contact patch larger than the road, a missing force file, an unknown load part) exits
+// missing column, a contact patch larger than the road, a missing force file, an unknown load part, a track
+// width with a per-wheel file, a wheel off the road strip) exits
 // non-zero naming the item and leaves no output directory; a short run on the truck's forces writes
 // receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2; names d0m, d8m), the resolution report, snapshots
 // and run.json.
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 #include "../support/files.hpp"
 
@@ -18,12 +20,15 @@ namespace {
 
 int run(const std::string& cmd, std::string& output) { return roadvib::test::run_capture(cmd, output); }
 
+// The truck's contact forces, made once per test process by the truck_over_bump of this build.
 fs::path forces_file() {
-  static const fs::path dir = fs::temp_directory_path() / "roadvib_grcli_vehicle";
-  if (!fs::exists(dir / "contact_forces.csv")) {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("roadvib_grcli_vehicle_" + std::to_string(::getpid()));
+    fs::remove_all(d);
     std::string out;
-    EXPECT_EQ(run(std::string(TRUCK_EXE) + " --out " + dir.string(), out), 0) << out;
-  }
+    EXPECT_EQ(run(std::string(TRUCK_EXE) + " --out " + d.string(), out), 0) << out;
+    return d;
+  }();
   return dir / "contact_forces.csv";
 }
 
@@ -42,6 +47,15 @@ TEST(GroundResponseCli, BadInputNamesTheItemAndWritesNothing) {
     out << "t_s,x_axle1_m,F_static_axle1_N,F_dynamic_axle1_N,F_axle1_N,x_axle2_m,F_static_axle2_N,F_axle2_N\n";
     out << "0,-15,1,0,1,-19,1,1\n0.1,-14,1,0,1,-18,1,1\n";
   }
+  // Two wheels, the second 9 m to the left of the vehicle's centre line.
+  const fs::path off_road = fs::temp_directory_path() / "roadvib_grcli_off_road.csv";
+  {
+    std::ofstream o(off_road);
+    o << "t_s,x_wheel1_m,y_wheel1_m,F_static_wheel1_N,F_dynamic_wheel1_N,F_wheel1_N,"
+         "x_wheel2_m,y_wheel2_m,F_static_wheel2_N,F_dynamic_wheel2_N,F_wheel2_N\n";
+    for (int i = 0; i <= 20; ++i)
+      o << 0.05 * i << ',' << -3 + 0.4 * i << ",1,20000,0,20000," << -3 + 0.4 * i << ",9,20000,0,20000\n";
+  }
   const fs::path out = fs::temp_directory_path() / "roadvib_grcli_bad";
   fs::remove_all(out);
   const std::string exe = std::string(GROUND_RESPONSE_EXE) + kQuick + " --out " + out.string();
@@ -52,6 +66,10 @@ TEST(GroundResponseCli, BadInputNamesTheItemAndWritesNothing) {
       {" --forces /nonexistent/contact_forces.csv", "contact_forces.csv"},
       {" --forces " + f.string() + " --load static", "--load"},
       {" --forces " + f.string() + " --soil '1,130,100,1800,0.06;inf,250,500,1900,0.04'", "--soil layer 1"},
+      // The vehicle step's file gives each wheel's y: a track width is refused.
+      {" --forces " + f.string() + " --track-width-m 2.0", "--track-width-m"},
+      // A wheel off the road strip (y = -1.75 .. 5.25 m) is named.
+      {" --forces " + off_road.string(), "y_wheel2_m"},
   };
   for (const auto& [args, item] : cases) {
     std::string output;

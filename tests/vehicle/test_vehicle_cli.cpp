@@ -1,9 +1,13 @@
 // truck_over_bump as a user runs it: the contact_forces.csv contract, --list-models (every model of the
 // registry, one line each, from the models themselves), and bad input (unknown parameter or
-// key, negative mass or stiffness, v <= 0, zero-length obstacle, profile with x not increasing): each an
-// error naming the item, a non-zero exit, and no output directory left behind.
+// key, negative mass or stiffness, v <= 0, zero-length obstacle, profile with x not increasing; a track
+// width for a 3D model, a road that differs between a planar model's wheels, a profile for a track that does
+// not exist, a model without tyres): each an error naming the item, a non-zero exit, and no output directory
+// left behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +97,36 @@ TEST(TruckOverBumpCli, RejectsBadInput) {
   expect_rejected("--case " + (dir / "case2.toml").string(), "k_bogus_N_m", "unknown_param_toml");
   expect_rejected("--case " + (dir / "case2.toml").string(), "case2.toml:4", "unknown_param_toml_line");
   fs::remove_all(dir);
+}
+
+TEST(TruckOverBumpCli, RejectsBadWheelsAndRoads) {
+  expect_rejected("--model truck_3d --track-width-m 2", "--track-width-m", "track_3d");
+  expect_rejected("--model truck_2d --obstacle pothole --obstacle-y-from-m 0", "--obstacle-y-from-m", "planar_one_sided");
+  expect_rejected("--model truck_2d --roughness-class B --roughness-tracks two", "--roughness-tracks", "planar_two_tracks");
+  expect_rejected("--model truck_3d --roughness-class B --roughness-tracks three", "roughness_tracks", "bad_tracks");
+  expect_rejected("--model truck_3d --obstacle-y-from-m 1 --obstacle-y-to-m 0", "y_to_m", "empty_extent");
+  expect_rejected("--model pendulum", "declares no tyre", "no_tyre");
+  fs::path dir = scratch("track_files");
+  fs::create_directories(dir);
+  std::ofstream(dir / "middle.csv") << "x_m,z_middle_m\n0,0\n1,0.05\n2,0\n";
+  std::ofstream(dir / "two.csv") << "x_m,z_left_m,z_right_m\n0,0,0\n1,0.05,0\n2,0,0\n";
+  // A profile for a track that does not exist; a two-track profile under a planar model's folded wheels.
+  expect_rejected("--model truck_3d --obstacle csv --profile-csv " + (dir / "middle.csv").string(), "z_middle_m",
+                  "csv_middle");
+  expect_rejected("--model truck_2d --obstacle csv --profile-csv " + (dir / "two.csv").string(), "--profile-csv",
+                  "csv_two_planar");
+  // ... which a 3D model takes: its left wheels see the bump, its right wheels a flat road.
+  fs::path out = scratch("csv_two_3d");
+  CliRun r = run("--model car_3d --obstacle csv --profile-csv " + (dir / "two.csv").string() + " --x0-m -5 --out " +
+                 out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto t = roadvib::read_csv(out / "contact_forces.csv");
+  double left = 0, right = 0;
+  for (double f : t.data[t.column("F_dynamic_wheel1_N")]) left = std::max(left, std::abs(f));
+  for (double f : t.data[t.column("F_dynamic_wheel2_N")]) right = std::max(right, std::abs(f));
+  EXPECT_GT(left, 2 * right) << r.output;
+  fs::remove_all(dir);
+  fs::remove_all(out);
 }
 
 TEST(TruckOverBumpCli, ListModelsDescribesEveryModelOfTheRegistry) {
