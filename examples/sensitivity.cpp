@@ -210,6 +210,7 @@ int main(int argc, char** argv) {
       e["dominant_frequency_hz"] = r.dominant_frequency_hz;
       e["din4150_3_guideline_mm_s"] = din4150_guidelines(r.dominant_frequency_hz);
       e["peak_dynamic_force_N"] = r.peak_dynamic_force_N;
+      e["peak_dynamic_wheel_force_N"] = r.peak_dynamic_wheel_force_N;
       json st;
       for (const auto& x : r.stages) st[x.name] = x.seconds;
       e["seconds"] = r.seconds(), e["cpu_seconds"] = r.cpu_seconds(), e["seconds_per_stage"] = st;

@@ -11,7 +11,8 @@
 //   -> DIR/post (postprocess --receivers DIR/ground/receivers.csv); each folder holds its resolved case.
 // DIR/resolved_case.toml: the whole-run case with every default filled in (--case on it reproduces the run).
 // DIR/summary.json: receivers_m, ppv_mm_s {x, y, z, vector} (free field), din4150_3_guideline_mm_s (at
-// foundations), dominant_frequency_hz, kb_fmax, peak_dynamic_force_N (per axle), representative_data,
+// foundations), dominant_frequency_hz, kb_fmax, peak_dynamic_force_N (per axle), peak_dynamic_wheel_force_N
+// (per wheel, numbered front to rear and left to right), representative_data,
 // seconds and peak_memory_mb (per stage, total), warnings. Plots: vehicle/contact_forces.png,
 // post/velocity_d8m.png (Fig. 6), post/ppv_vs_distance.png (Fig. 7).
 #include <CLI/CLI.hpp>
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
     s["dominant_frequency_hz"] = r.dominant_frequency_hz;
     s["kb_fmax"] = r.kb_fmax;
     s["peak_dynamic_force_N"] = r.peak_dynamic_force_N;
+    s["peak_dynamic_wheel_force_N"] = r.peak_dynamic_wheel_force_N;
     s["representative_data"] = true;
     json secs, mem;
     for (const auto& st : r.stages) secs[st.name] = st.seconds, mem[st.name] = st.peak_memory_mb;

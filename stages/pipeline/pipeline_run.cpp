@@ -88,6 +88,8 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
   if (fs::exists(vsum, ec)) {
     const json vj = read_json(vsum);
     res.peak_dynamic_force_N = vj.value("peak_dynamic_force_N", json::array());
+    for (const auto& w : vj.value("wheels", json::array()))
+      res.peak_dynamic_wheel_force_N.push_back(w.value("peak_dynamic_force_N", 0.0));
     for (const auto& w : vj.value("warnings", json::array())) res.warnings.push_back("vehicle: " + w.get<std::string>());
   } else {
     res.warnings.push_back("vehicle: no vehicle_summary.json beside " + c.forces_csv.string() +

@@ -22,7 +22,8 @@ struct PipelineResult {
   std::shared_ptr<StageCases> cases;  // the stage cases as run (for the resolved case)
   // post/ppv.csv, one entry per receiver (free field, mm/s; dominant frequency of the largest component)
   std::vector<double> distance_m, ppv_x_mm_s, ppv_y_mm_s, ppv_z_mm_s, ppv_vector_mm_s, dominant_frequency_hz, kb_fmax;
-  nlohmann::json peak_dynamic_force_N = nlohmann::json::array();
+  nlohmann::json peak_dynamic_force_N = nlohmann::json::array();        // per axle, N
+  nlohmann::json peak_dynamic_wheel_force_N = nlohmann::json::array();  // per wheel, N
   std::vector<std::string> warnings;
   double seconds() const;
   double cpu_seconds() const;

@@ -45,6 +45,10 @@ TEST(Pipeline, StagesWriteTheirFilesAndRerunAloneExactly) {
   EXPECT_EQ(s["receivers_m"].size(), 2u);
   EXPECT_EQ(s["ppv_mm_s"]["z"].size(), 2u);
   EXPECT_EQ(s["peak_dynamic_force_N"].size(), 2u);
+  // The planar truck's four wheels, each half its axle's force.
+  ASSERT_EQ(s["peak_dynamic_wheel_force_N"].size(), 4u);
+  EXPECT_DOUBLE_EQ(s["peak_dynamic_wheel_force_N"][0].get<double>(), 0.5 * s["peak_dynamic_force_N"][0].get<double>());
+  EXPECT_DOUBLE_EQ(s["peak_dynamic_wheel_force_N"][3].get<double>(), 0.5 * s["peak_dynamic_force_N"][1].get<double>());
   EXPECT_TRUE(s["representative_data"].get<bool>());
   EXPECT_GT(s["ppv_mm_s"]["z"][1].get<double>(), 0.0);
   // The ground stage alone, from its resolved case: the same receivers, byte for byte.
