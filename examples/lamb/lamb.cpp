@@ -9,7 +9,9 @@
 //   --mesh hemisphere: the mesher's hemisphere of tet10 (or tet4) with the absorbing ring, implicit Newmark
 //       (the paper's kind of model; runtime/hemisphere).
 // Writes DIR/receivers.csv (receivers.csv layout), DIR/case.toml (the resolved options), and for a homogeneous
-// undamped run DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013).
+// undamped run DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013), otherwise (layers
+// or damping) DIR/layered_error.csv and DIR/layered_reference.csv (layered-soil reference: exact layer
+// stiffness matrices, wavenumber integration; tests/reference/layered.hpp).
 // Every option can come from a TOML case file (--case FILE): keys are the option names in snake_case.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -72,7 +74,8 @@ int main(int argc, char** argv) {
   opts.add("snapshot_part", o.snapshot_part, "box: surface | volume");
   const char* description =
       "lamb: vertical Ricker point force on a homogeneous or layered half-space; writes DIR/receivers.csv and\n"
-      "prints the error against the closed form of Lamb's problem (homogeneous undamped runs).";
+      "prints the error against the closed form of Lamb's problem (homogeneous undamped runs) or against the\n"
+      "layered-soil reference (layers or damping).";
   return stage_main("lamb", description, argc, argv, opts, {}, [&] {
     require(!o.out.empty(), "--out", "an output directory is required");
     require(o.mesh == "box" || o.mesh == "hemisphere", "--mesh", "must be box or hemisphere, got '" + o.mesh + "'");
@@ -152,7 +155,16 @@ int main(int argc, char** argv) {
       write_csv(dir.file("lamb_error.csv"), err.errors);
       write_csv(dir.file("lamb_reference.csv"), err.reference);
     } else {
-      std::cout << "closed-form check skipped: the layers differ or are damped (Lamb's problem is homogeneous)\n";
+      // Layered or damped soil: the layered-soil reference (tests/reference/layered.hpp).
+      reference::LayeredHalfSpace soil;
+      for (const auto& l : layers)
+        soil.layers.push_back({l.thickness_m, l.material.cs_m_s(), l.material.cp_m_s(), l.material.rho_kg_m3,
+                               l.material.beta_s});
+      std::vector<lamb::ReceiverTrace> traces;
+      for (std::size_t r = 0; r < names.size(); ++r) traces.push_back({names[r], distances[r], &vz[r], &vr[r]});
+      const auto err = lamb::layered_errors(soil, f0, t0, F0, t, traces, std::cout);
+      write_csv(dir.file("layered_error.csv"), err.errors);
+      write_csv(dir.file("layered_reference.csv"), err.reference);
     }
     dir.commit();
     std::cout << fmt::format("wrote {}\n", dir.final_path("receivers.csv").string());

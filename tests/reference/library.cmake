@@ -9,3 +9,12 @@ add_library(roadvib_lamb_reference STATIC
 target_include_directories(roadvib_lamb_reference PUBLIC ${_ref}/include PRIVATE ${_ref})
 target_link_libraries(roadvib_lamb_reference PUBLIC roadvib_common)
 roadvib_warnings(roadvib_lamb_reference)
+
+# Layered, damped soil (N layers over a half-space): exact layer stiffness matrices (Kausel and Roesset
+# 1981), discrete wavenumber integration (Bouchon 1981) at complex frequency (Phinney 1965); Ricker point
+# responses for `lamb --layers` and moving point loads by superposition.
+add_library(roadvib_layered_reference STATIC
+  ${_ref}/layered_stiffness.cpp ${_ref}/layered_green.cpp ${_ref}/layered_moving.cpp)
+target_include_directories(roadvib_layered_reference PUBLIC ${_ref}/include PRIVATE ${_ref})
+target_link_libraries(roadvib_layered_reference PUBLIC roadvib_common PRIVATE Eigen3::Eigen)
+roadvib_warnings(roadvib_layered_reference)
