@@ -49,6 +49,8 @@ static std::vector<std::string> split(const std::string& line) {
 }
 
 Table read_csv(const std::filesystem::path& path) {
+  std::error_code dir_ec;
+  if (std::filesystem::is_directory(path, dir_ec)) throw InputError(path.string(), "is a directory, expected a CSV file");
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "cannot open file");
   Table t;
@@ -58,6 +60,8 @@ Table read_csv(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // A UTF-8 byte-order mark (spreadsheet exports) before the first line is not part of the header.
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.empty() || line[0] == '#') continue;
     auto fields = split(line);
     if (!header) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <sstream>
 #include <toml++/toml.h>
@@ -379,6 +380,8 @@ void Schema::apply_command_line() {
 
 void Schema::apply_toml(const std::string& path, const std::string& table) {
   case_file_ = path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("--case", "is a directory, expected a TOML case file", path);
   toml::table root;
   try {
     root = toml::parse_file(path);

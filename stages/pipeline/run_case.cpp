@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -201,6 +202,8 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
 
 void RunCase::read_toml(const std::string& path) {
   file = path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("--case", "is a directory, expected a TOML case file", path);
   toml::table tbl;
   try {
     tbl = toml::parse_file(path);
