@@ -82,7 +82,12 @@ void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& ori
     if (c.roughness_seed) rs.seed = static_cast<std::uint64_t>(*c.roughness_seed);
     // "auto": one track under every wheel for a planar model, two coherent tracks for a 3D model.
     const bool three_d = !vehicle::wheel_layout(*model, std::nullopt).planar;
-    rs.tracks = road::roughness_tracks_from(c.roughness_tracks, three_d);
+    try {
+      rs.tracks = road::roughness_tracks_from(c.roughness_tracks, three_d);
+    } catch (const InputError& e) {
+      // The road layer names its field; the user wrote the option. what() is "ITEM: MESSAGE" (no file).
+      throw InputError("--roughness-tracks", std::string(e.what()).substr(e.item().size() + 2));
+    }
     vc.road.roughness = rs;
   }
   // The generated model with the case applied and checked: nothing is written before this.

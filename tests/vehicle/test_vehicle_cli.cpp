@@ -80,7 +80,7 @@ TEST(TruckOverBumpCli, RejectsBadInput) {
   expect_rejected("--param k_tyre1_N_m=-1", "k_tyre1_N_m", "negative_stiffness");
   expect_rejected("--speed-kmh 0", "--speed-kmh", "zero_speed");
   expect_rejected("--speed-kmh -30", "--speed-kmh", "negative_speed");
-  expect_rejected("--obstacle half-sine --length-m 0", "length_m", "zero_length");
+  expect_rejected("--obstacle half-sine --length-m 0", "--length-m", "zero_length");
   expect_rejected("--tyre banana", "--tyre", "bad_tyre");
   fs::path dir = scratch("files");
   fs::create_directories(dir);
@@ -103,8 +103,8 @@ TEST(TruckOverBumpCli, RejectsBadWheelsAndRoads) {
   expect_rejected("--model truck_3d --track-width-m 2", "--track-width-m", "track_3d");
   expect_rejected("--model truck_2d --obstacle pothole --obstacle-y-from-m 0", "--obstacle-y-from-m", "planar_one_sided");
   expect_rejected("--model truck_2d --roughness-class B --roughness-tracks two", "--roughness-tracks", "planar_two_tracks");
-  expect_rejected("--model truck_3d --roughness-class B --roughness-tracks three", "roughness_tracks", "bad_tracks");
-  expect_rejected("--model truck_3d --obstacle-y-from-m 1 --obstacle-y-to-m 0", "y_to_m", "empty_extent");
+  expect_rejected("--model truck_3d --roughness-class B --roughness-tracks three", "--roughness-tracks", "bad_tracks");
+  expect_rejected("--model truck_3d --obstacle-y-from-m 1 --obstacle-y-to-m 0", "--obstacle-y-to-m", "empty_extent");
   expect_rejected("--model pendulum", "declares no tyre", "no_tyre");
   fs::path dir = scratch("track_files");
   fs::create_directories(dir);

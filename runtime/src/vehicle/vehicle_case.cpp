@@ -37,9 +37,43 @@ double param(const MultibodyModel& m, const char* name) {
   return m.parameters()[i];
 }
 
+// The road and tyre layers name their own fields ("csv_path", "cam_c"); the user wrote the vehicle step's
+// options. Their errors are re-thrown under the option's name (file-and-line errors of a profile CSV keep
+// the column they name).
+[[noreturn]] void rethrow_as_option(const InputError& e) {
+  static const std::pair<const char*, const char*> options[] = {
+      {"kind", "--obstacle"},           {"csv_path", "--profile-csv"},    {"iso_class", "--roughness-class"},
+      {"cam_c", "--cam-exponent"},      {"cam_ls_m", "--cam-ls-m"},       {"contact_length_m", "--contact-length-m"},
+      {"height_m", "--height-m"},       {"depth_m", "--height-m"},        {"length_m", "--length-m"},
+      {"x_start_m", "--x-start-m"},     {"ramp_up_m", "--ramp-up-m"},     {"flat_m", "--flat-m"},
+      {"ramp_down_m", "--ramp-down-m"}, {"y_from_m", "--obstacle-y-from-m"}, {"y_to_m", "--obstacle-y-to-m"},
+      {"n_min_cycle_m", "--roughness-n-min-cycle-m"}, {"n_max_cycle_m", "--roughness-n-max-cycle-m"},
+      {"roughness_tracks", "--roughness-tracks"}, {"tyre", "--tyre"}};
+  if (e.file().empty())
+    for (const auto& [field, option] : options)
+      if (e.item() == field) {
+        // what() is "ITEM: MESSAGE" without a file.
+        const std::string what = e.what();
+        throw InputError(option, what.substr(e.item().size() + 2));
+      }
+  throw e;
+}
+
+PreparedVehicle prepare_checked(MultibodyModel& model, const VehicleCase& c, const ItemOrigin& origin);
+
 }  // namespace
 
 PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, const ItemOrigin& origin) {
+  try {
+    return prepare_checked(model, c, origin);
+  } catch (const InputError& e) {
+    rethrow_as_option(e);
+  }
+}
+
+namespace {
+
+PreparedVehicle prepare_checked(MultibodyModel& model, const VehicleCase& c, const ItemOrigin& origin) {
   auto where = [&](const std::string& item) {
     auto it = origin.find(item);
     return it == origin.end() ? std::string() : " at " + it->second;
@@ -72,6 +106,9 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
     if (info[i].status == "representative" && !set_by_case && !c.parameters.count(std::string(info[i].name)))
       pv.representative.emplace_back(info[i].name);
   }
+  if (!(c.settle_s >= 0))
+    throw InputError("--settle-s", fmt::format("must not be negative (the time after the last axle leaves the "
+                                               "obstacle), got {:g} s{}", c.settle_s, where("settle_s")));
   if (!(c.dt_s > 0)) throw InputError("--dt-s", fmt::format("must be > 0, got {:g}", c.dt_s));
   if (!(c.contact_length_m > 0)) throw InputError("--contact-length-m", "must be > 0");
   if (c.tyre != "point" && c.tyre != "disc" && c.tyre != "cam")
@@ -163,5 +200,7 @@ PreparedVehicle prepare_vehicle(MultibodyModel& model, const VehicleCase& c, con
   pv.system = std::make_unique<VehicleSystem>(model, make);
   return pv;
 }
+
+}  // namespace
 
 }  // namespace roadvib::vehicle
