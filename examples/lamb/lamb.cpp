@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
       layers = ground::parse_speed_layers(o.layers, o.betas, "--layers", "--beta-s");
     std::vector<double> distances;
     for (const auto& s : ground::split(o.receivers, ',')) distances.push_back(ground::number(s, "--receivers-m"));
+    // The point force acts at 0 m, where the closed form is singular: every receiver is compared, so none there.
+    for (double d : distances)
+      if (!(d > 0)) throw InputError("--receivers-m", fmt::format("receivers must be at > 0 m from the force, got {:g} m", d));
 
     // Validate everything before the output directory is created.
     sem::PointLoadBoxCase bc;

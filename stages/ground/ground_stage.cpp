@@ -175,6 +175,7 @@ void run_ground_stage(const GroundCase& c) {
     const auto& front = forces.wheels.front();
     const auto& rear = forces.wheels.back();
     const double t0 = c.t_start > 0 ? c.t_start : std::max(forces.t_s.front(), time_at(forces.t_s, front.x_m, -c.lead_m - c.x_shift));
+    require(c.duration >= 0, "--duration-s", fmt::format("must not be negative (0: automatic), got {:g} s", c.duration));
     const double dur = c.duration > 0 ? c.duration : time_at(forces.t_s, rear.x_m, 3.0 - c.x_shift) + 0.5 - t0;
     require(dur > 0, "--duration-s", "the run would have no length");
     // Box around the load path and the receivers; each wheel's y range over the run.
@@ -316,7 +317,8 @@ void run_ground_stage(const GroundCase& c) {
     j["fmax_hz"] = c.fmax, j["warnings"] = warnings, j["output_dt_s"] = double(k) * res.dt_s;
     std::ofstream(dir.file("run.json")) << j.dump(2) << "\n";
     dir.commit();
-    std::printf("wrote %s (and surface.pvd, resolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str());
+    std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str(),
+                gc.snapshot_every > 0 ? "surface.pvd, " : "");
 }
 
 }  // namespace roadvib::stages
