@@ -160,6 +160,22 @@ void run_ground_stage(const GroundCase& c) {
             "reading mesh_ground's tetrahedral mesh is not supported by the spectral-element ground model (it builds its "
             "own box from --soil, --road and the resolution target); leave --mesh out");
     require(c.output_dt >= 0, "--output-dt-s", "must not be negative");
+    // The box and the resolution target, checked here under the options' names before any work.
+    auto got = [](double v) { return fmt::format(", got {:g}", v); };
+    require(c.fmax > 0, "--fmax-hz", "must be > 0" + got(c.fmax));
+    require(c.ppw > 0, "--points-per-wavelength", "must be > 0" + got(c.ppw));
+    require(c.order >= 1 && c.order <= 8, "--order", "must be 1..8" + got(c.order));
+    require(c.size >= 0, "--size-m", "must not be negative (0: from the resolution target)" + got(c.size));
+    require(c.dt >= 0, "--dt-s", "must not be negative (0: 0.9 of the stable step)" + got(c.dt));
+    require(c.depth > 0, "--depth-m", "must be > 0" + got(c.depth));
+    require(c.margin >= 0, "--margin-m", "must not be negative" + got(c.margin));
+    require(c.y_margin >= 0, "--y-margin-m", "must not be negative" + got(c.y_margin));
+    require(c.road_width > 0, "--road-width-m", "must be > 0" + got(c.road_width));
+    require(c.patch_l > 0, "--patch-length-m", "must be > 0" + got(c.patch_l));
+    require(c.patch_w > 0, "--patch-width-m", "must be > 0" + got(c.patch_w));
+    require(c.ramp >= 0, "--ramp-s", "must not be negative" + got(c.ramp));
+    require(c.t_start >= 0, "--t-start-s", "must not be negative (0: automatic)" + got(c.t_start));
+    require(c.eta_f > 0, "--eta-frequency-hz", "must be > 0" + got(c.eta_f));
     const auto load_part = sem::parse_load_part(c.load);
     const auto forces = sem::read_wheel_forces(c.forces, c.track.value_or(kDefaultTrackWidth_m));
     if (forces.per_wheel && c.track)
