@@ -89,6 +89,7 @@ void check_case(const RunCase& rc) {
     if (!rc.has(id) || rc.text(id).empty()) continue;
     const fs::path p = case_path(rc, id);
     std::error_code ec;
+    if (fs::is_directory(p, ec)) case_error(rc, id, "'" + p.string() + "' is a directory, expected a CSV file");
     if (!fs::is_regular_file(p, ec)) case_error(rc, id, "no such file '" + p.string() + "'");
   }
   if (rc.parameters.empty()) return;
@@ -107,7 +108,8 @@ void check_case(const RunCase& rc) {
     tmp.origins["vehicle.parameters." + name] =
         rc.parameter_origins.count(name) ? rc.parameter_origins.at(name) : std::string("--param");
     case_error(tmp, "vehicle.parameters." + name,
-               fmt::format("not a parameter of the model {} (truck_over_bump --list-params --model {})", model, model));
+               fmt::format("'{}' is not a parameter of the model {} (truck_over_bump --list-params --model {})", name,
+                           model, model));
   }
 }
 

@@ -53,7 +53,7 @@ TEST(CaseFile, BadLayersNameTheLayer) {
 
 TEST(CaseFile, UnknownModelParameterNamesTheLine) {
   expect_case_error("[vehicle.parameters]\nk_susp2_N_m = 7e5\nk_bogus_N_m = 1.0\n",
-                    "case.toml:3: vehicle.parameters.k_bogus_N_m: not a parameter of the model truck_2d");
+                    "case.toml:3: vehicle.parameters.k_bogus_N_m: 'k_bogus_N_m' is not a parameter of the model truck_2d");
 }
 
 TEST(CaseFile, MissingForceFileOfAReRun) {
