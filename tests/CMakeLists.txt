@@ -32,7 +32,7 @@ foreach(py ${ROADVIB_PATH_PYTHON3} /usr/bin/python3)
 endforeach()
 message(STATUS "tests: python3 with VTK: '${ROADVIB_VTK_PYTHON}'")
 
-file(GLOB areas LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+file(GLOB areas CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(d ${areas})
   if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
     add_subdirectory(${d})
