@@ -38,7 +38,7 @@ const std::string kQuick = " --fmax-hz 8 --depth-m 12 --receivers-m 0,8 --y-marg
 
 TEST(GroundResponseCli, BadInputNamesTheItemAndWritesNothing) {
   const fs::path f = forces_file();
-  const fs::path bad = fs::temp_directory_path() / "roadvib_grcli_missing.csv";
+  const fs::path bad = fs::temp_directory_path() / ("roadvib_grcli_missing_" + std::to_string(::getpid()) + ".csv");
   {
     std::ifstream in(f);
     std::ofstream out(bad);
@@ -48,7 +48,7 @@ TEST(GroundResponseCli, BadInputNamesTheItemAndWritesNothing) {
     out << "0,-15,1,0,1,-19,1,1\n0.1,-14,1,0,1,-18,1,1\n";
   }
   // Two wheels, the second 9 m to the left of the vehicle's centre line.
-  const fs::path off_road = fs::temp_directory_path() / "roadvib_grcli_off_road.csv";
+  const fs::path off_road = fs::temp_directory_path() / ("roadvib_grcli_off_road_" + std::to_string(::getpid()) + ".csv");
   {
     std::ofstream o(off_road);
     o << "t_s,x_wheel1_m,y_wheel1_m,F_static_wheel1_N,F_dynamic_wheel1_N,F_wheel1_N,"
@@ -56,7 +56,7 @@ TEST(GroundResponseCli, BadInputNamesTheItemAndWritesNothing) {
     for (int i = 0; i <= 20; ++i)
       o << 0.05 * i << ',' << -3 + 0.4 * i << ",1,20000,0,20000," << -3 + 0.4 * i << ",9,20000,0,20000\n";
   }
-  const fs::path out = fs::temp_directory_path() / "roadvib_grcli_bad";
+  const fs::path out = fs::temp_directory_path() / ("roadvib_grcli_bad_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string exe = std::string(GROUND_RESPONSE_EXE) + kQuick + " --out " + out.string();
   const std::pair<std::string, std::string> cases[] = {
@@ -77,10 +77,11 @@ TEST(GroundResponseCli, BadInputNamesTheItemAndWritesNothing) {
     EXPECT_NE(output.find(item), std::string::npos) << args << ": " << output;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
+  fs::remove(bad), fs::remove(off_road);
 }
 
 TEST(GroundResponseCli, ShortRunWritesItsFiles) {
-  const fs::path out = fs::temp_directory_path() / "roadvib_grcli_ok";
+  const fs::path out = fs::temp_directory_path() / ("roadvib_grcli_ok_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string output;
   ASSERT_EQ(run(std::string(GROUND_RESPONSE_EXE) + kQuick + " --forces " + forces_file().string() +
