@@ -4,6 +4,7 @@
 #include "roadvib/sem/contact_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fmt/format.h>
@@ -77,6 +78,27 @@ void check_rows(const Table& t, std::size_t ct, const std::vector<std::size_t>& 
                        fname, t.line_of(r));
 }
 
+/// Columns PREFIX{i}SUFFIX of `family` for number i ("axle" or "wheel" `noun`, of n): copied into the histories
+/// `dest` gives in the family's order, their indices appended to `used`; a missing one is an InputError
+/// naming it and every column number i needs.
+template <std::size_t K>
+void read_numbered(const Table& t, std::size_t i, std::size_t n, const char* noun, const ColumnName (&family)[K],
+                   const std::array<std::vector<double>*, K>& dest, std::vector<std::size_t>& used,
+                   const std::string& fname) {
+  std::array<std::string, K> names;
+  std::string needs;
+  for (std::size_t k = 0; k < K; ++k) {
+    names[k] = fmt::format("{}{}{}", family[k].prefix, i, family[k].suffix);
+    needs += (k == 0 ? "" : k + 1 == K ? " and " : ", ") + names[k];
+  }
+  const std::string what = fmt::format("{} {} (of {})", noun, i, n);
+  for (std::size_t k = 0; k < K; ++k) {
+    const std::size_t c = required_column(t, names[k], what, needs, fname);
+    used.push_back(c);
+    *dest[k] = t.data[c];
+  }
+}
+
 AxleForces axles_of(const Table& t, const std::string& fname) {
   AxleForces out;
   out.source = fname;
@@ -93,15 +115,7 @@ AxleForces axles_of(const Table& t, const std::string& fname) {
   out.axles.resize(n);
   for (std::size_t i = 1; i <= n; ++i) {
     auto& a = out.axles[i - 1];
-    std::vector<double>* dest[4] = {&a.x_m, &a.F_static_N, &a.F_dynamic_N, &a.F_N};
-    const std::string what = fmt::format("axle {} (of {})", i, n);
-    const std::string needs = fmt::format("x_axle{0}_m, F_static_axle{0}_N, F_dynamic_axle{0}_N and F_axle{0}_N", i);
-    for (std::size_t k = 0; k < 4; ++k) {
-      const std::string name = fmt::format("{}{}{}", kAxleColumns[k].prefix, i, kAxleColumns[k].suffix);
-      const std::size_t c = required_column(t, name, what, needs, fname);
-      used.push_back(c);
-      *dest[k] = t.data[c];
-    }
+    read_numbered(t, i, n, "axle", kAxleColumns, {&a.x_m, &a.F_static_N, &a.F_dynamic_N, &a.F_N}, used, fname);
   }
   check_rows(t, ct, used, fname);
   out.t_s = t.data[ct];
@@ -118,16 +132,8 @@ WheelForces wheels_of(const Table& t, std::size_t n, const std::string& fname) {
   out.wheels.resize(n);
   for (std::size_t j = 1; j <= n; ++j) {
     auto& w = out.wheels[j - 1];
-    std::vector<double>* dest[5] = {&w.x_m, &w.y_m, &w.F_static_N, &w.F_dynamic_N, &w.F_N};
-    const std::string what = fmt::format("wheel {} (of {})", j, n);
-    const std::string needs = fmt::format(
-        "x_wheel{0}_m, y_wheel{0}_m, F_static_wheel{0}_N, F_dynamic_wheel{0}_N and F_wheel{0}_N", j);
-    for (std::size_t k = 0; k < 5; ++k) {
-      const std::string name = fmt::format("{}{}{}", kWheelColumns[k].prefix, j, kWheelColumns[k].suffix);
-      const std::size_t c = required_column(t, name, what, needs, fname);
-      used.push_back(c);
-      *dest[k] = t.data[c];
-    }
+    read_numbered(t, j, n, "wheel", kWheelColumns, {&w.x_m, &w.y_m, &w.F_static_N, &w.F_dynamic_N, &w.F_N}, used,
+                  fname);
   }
   check_rows(t, ct, used, fname);
   out.t_s = t.data[ct];
