@@ -2,11 +2,11 @@
 #include "model_list.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <fmt/format.h>
 #include <vector>
 
 #include "registry.hpp"
+#include "roadvib/vehicle/wheel_layout.hpp"
 
 namespace roadvib::stages {
 
@@ -18,24 +18,14 @@ std::string join(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
-// The tyres' wheel-centre points and whether they all lie at y = 0 in the design configuration (free
-// coordinates 0, imposed coordinates on their schedule at t = 0: where prepare_vehicle places the axles).
+// The tyres' wheel-centre points, and whether the model is planar (wheel_layout's rule: every tyre at y = 0
+// in the design configuration, where prepare_vehicle places the wheels).
 std::string wheels(const vehicle::MultibodyModel& m) {
-  const int nf = m.n_free(), na = m.n_all();
-  std::vector<double> q(na, 0.0), qd(na, 0.0), qdd(na, 0.0), jac(3 * na), dv(3 * std::max(1, nf));
-  m.imposed(0.0, q.data() + nf, qd.data() + nf, qdd.data() + nf);
   std::vector<std::string> centres;
-  bool planar = true;
-  for (const auto& fe : m.force_elements()) {
-    if (fe.type != "tyre") continue;
-    centres.emplace_back(m.points()[fe.point_a].name);
-    vehicle::PointKinematics k;
-    k.jac = jac.data();
-    k.dvel_dq = dv.data();
-    m.point(fe.point_a, 0.0, q.data(), qd.data(), k);
-    planar = planar && std::abs(k.pos[1]) <= 1e-9;
-  }
+  for (const auto& fe : m.force_elements())
+    if (fe.type == "tyre") centres.emplace_back(m.points()[fe.point_a].name);
   if (centres.empty()) return "tyres: 0 (no wheel: truck_over_bump cannot run it)";
+  const bool planar = vehicle::wheel_layout(m, std::nullopt).planar;
   return fmt::format("tyres: {} at {}{}", centres.size(), join(centres),
                      planar ? " (planar: each tyre stands for two wheels)" : "");
 }
