@@ -163,13 +163,8 @@ PreparedVehicle prepare_checked(MultibodyModel& model, const VehicleCase& c, con
   } else {
     pv.road = base;
   }
-  pv.tyre_profiles.assign(x_axle.size(), nullptr);
-  for (std::size_t t = 0; t < x_axle.size(); ++t) {
-    if (!wl.planar) {
-      pv.tyre_profiles[t] = pv.road.under_wheel(wl.tyre_y_m[t]);
-      continue;
-    }
-    // A planar tyre stands for a left and a right wheel: both must see the same road.
+  if (wl.planar) {
+    // A planar tyre stands for a left and a right wheel: both must see the same road, and every tyre sees it.
     const double ys[2] = {0.5 * wl.track_width_m, -0.5 * wl.track_width_m};
     if (!pv.road.same_under_all(ys)) {
       const char* item = c.road.y_from_m || c.road.y_to_m ? "--obstacle-y-from-m"
@@ -181,7 +176,9 @@ PreparedVehicle prepare_checked(MultibodyModel& model, const VehicleCase& c, con
                                          "under both wheel tracks",
                                          model.name(), 0.5 * wl.track_width_m, pv.road.describe()));
     }
-    pv.tyre_profiles[t] = pv.road.under_wheel(ys[0]);
+    pv.tyre_profiles.assign(x_axle.size(), pv.road.under_wheel(ys[0]));
+  } else {
+    for (double y : wl.tyre_y_m) pv.tyre_profiles.push_back(pv.road.under_wheel(y));
   }
   auto make = [&](const ForceElementInfo& fe, int tyre_index) -> std::shared_ptr<const tyre::TyreModel> {
     const auto& profile = pv.tyre_profiles[static_cast<std::size_t>(tyre_index)];
