@@ -48,7 +48,8 @@ int run_one(const std::string& spec) {
     c.receiver_distances_m = receivers;
     c.duration_s = duration;
     c.size_m = h;
-    c.extent_m = 36;
+    c.extent_m = 36;           // the box of the SPECFEM3D comparison: nothing returns from its border in 0.35 s
+    c.absorbing_layer_m = 0;   // so the dashpots alone, as there
     c.quarter = method == "sem";  // sem-full: the whole box, no symmetry planes
     c.progress = false;
     const auto r = sem::run_point_load_box(c, log);

@@ -37,6 +37,8 @@ using namespace roadvib;
 struct Options {
   double cs = 150, cp = 300, rho = 1900;
   std::string layers, betas, receivers = "4,8,12,16,20,24", out, mesh = "box", symmetry = "quarter";
+  std::string absorbing_layer = "auto";
+  double depth = 0, absorbing_amplitude = 0.1, absorbing_growth = sem::kAutoLayerGrowth;
   double f0 = 15, t0 = 0, force = 1000, duration = 0, fmax = 0, dt = 0, size = 0, extent = 0, radius = 30, ppw = 6;
   int order = 0, snapshot_every = 0;
   std::string snapshot_part = "surface", scheme = "implicit", explicit_mass = "auto";
@@ -65,7 +67,12 @@ int main(int argc, char** argv) {
   opts.add("size_m", o.size, "element edge, m (0: box order lambda_S(f_max) / points_per_wavelength; hemisphere "
                              "lambda_S / 5 for tet10, / 10 for tet4)");
   opts.add("points_per_wavelength", o.ppw, "box: GLL intervals per shear wavelength at f_max for the default size");
-  opts.add("extent_m", o.extent, "box: half-width and depth, m (0: 1.5 r_max)");
+  opts.add("extent_m", o.extent, "box: half-width, m (0: r_max + the absorbing layer)");
+  opts.add("depth_m", o.depth, "box: depth, m (0: the half-width)");
+  opts.add("absorbing_layer_m", o.absorbing_layer, "box: thickness of the absorbing layer inside the box's faces "
+                  "(mass-proportional damping growing towards them), m | auto (7.5 shear wavelengths at f_max of the slowest layer) | none");
+  opts.add("absorbing_amplitude", o.absorbing_amplitude, "box: amplitude left after a shear wave's round trip through the absorbing layer");
+  opts.add("absorbing_growth", o.absorbing_growth, "box: element size at the box faces over the size inside (the elements grow through the absorbing layer)");
   opts.add("symmetry", o.symmetry, "box: quarter (symmetry planes x = 0, y = 0) | none");
   opts.add("radius_m", o.radius, "hemisphere: radius, shell included, m");
   opts.add("scheme", o.scheme, "hemisphere: implicit (Newmark, consistent mass) | explicit (central difference, lumped mass)");
@@ -102,6 +109,21 @@ int main(int argc, char** argv) {
       bc.f0_hz = o.f0, bc.t0_s = o.t0, bc.force_N = o.force, bc.receiver_distances_m = distances;
       bc.duration_s = o.duration, bc.fmax_hz = o.fmax, bc.dt_s = o.dt, bc.order = o.order == 0 ? 4 : o.order;
       bc.size_m = o.size, bc.points_per_wavelength = o.ppw, bc.extent_m = o.extent, bc.quarter = o.symmetry == "quarter";
+      bc.depth_m = o.depth;
+      const std::string layer_expected =
+          fmt::format("expected a thickness >= 0 m, auto or none, got '{}'", o.absorbing_layer);
+      if (o.absorbing_layer == "auto" || o.absorbing_layer == "none") {
+        bc.absorbing_layer_m = o.absorbing_layer == "auto" ? -1.0 : 0.0;
+      } else {
+        try {
+          bc.absorbing_layer_m = ground::number(o.absorbing_layer, "--absorbing-layer-m");
+        } catch (const InputError&) {
+          throw InputError("--absorbing-layer-m", layer_expected);
+        }
+        require(bc.absorbing_layer_m >= 0, "--absorbing-layer-m", layer_expected);
+      }
+      bc.absorbing_amplitude = o.absorbing_amplitude;
+      bc.absorbing_growth = o.absorbing_growth;
       bc.snapshot_every = o.snapshot_every, bc.snapshot_part = o.snapshot_part;
       bc = sem::resolved(bc);
       o.order = bc.order;

@@ -121,6 +121,11 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("damping_model", c.damping,
            "band-limited (beta K on the velocity low-passed at the cut-off: the paper's Kelvin-Voigt damping below it, a "
            "3x larger explicit step) | kelvin-voigt (the paper's beta K at every frequency)");
+  s.add("absorbing_layer_m", c.absorbing_layer,
+        "absorbing layer added outside the margins (mass-proportional damping growing towards the box's faces), m | "
+        "auto (7.5 shear wavelengths at f_max of the slowest soil layer) | none");
+  s.add("absorbing_amplitude", c.absorbing_amplitude, "amplitude left after a shear wave's round trip through the absorbing layer");
+  s.add("absorbing_growth", c.absorbing_growth, "element size at the box's faces over the size inside (elements grow through the layer)");
   s.add("damping_cutoff_hz", c.cutoff, "cut-off of the band-limited damping, Hz (0: 8 x f_max)");
   s.add("local_time_stepping", c.lts,
            "substeps for the road's stiff elements (Diaz and Grote 2009); off: the whole model at the asphalt's step");
@@ -220,7 +225,26 @@ void run_ground_stage(const GroundCase& c) {
     const double inf = std::numeric_limits<double>::infinity();
     ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - c.y_margin;
     ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + c.y_margin;
-    ms.depth_m = c.depth, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
+    // The absorbing layer lies outside the margins: each absorbing face moves out by its thickness.
+    double layer = 0;
+    if (c.absorbing_layer == "auto") {
+      double cs_min = std::numeric_limits<double>::infinity();
+      for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+      layer = 7.5 * cs_min / c.fmax;
+    } else if (c.absorbing_layer != "none") {
+      const std::string expected = "expected a thickness >= 0 m, auto or none, got '" + c.absorbing_layer + "'";
+      try {
+        layer = ground::number(c.absorbing_layer, "--absorbing-layer-m");
+      } catch (const InputError&) {
+        throw InputError("--absorbing-layer-m", expected);
+      }
+      require(layer >= 0, "--absorbing-layer-m", expected);
+    }
+    require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
+    require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
+    ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;
+    ms.absorbing_layer_m = layer, ms.absorbing_amplitude = c.absorbing_amplitude, ms.absorbing_growth = c.absorbing_growth;
+    ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
     ms.x_breaks_m = {c.receiver_x};
     auto model = sem::build_ground_model(ms);
     if (load_part == sem::LoadPart::total && c.springs)
@@ -240,9 +264,9 @@ void run_ground_stage(const GroundCase& c) {
     std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
                 "shared/reference/validation-case.md unless set (not measured)\n");
     std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
-                "y %.1f..%.1f, depth %.1f m\n",
+                "y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
                 sem::to_string(load_part), wheels.c_str(), c.forces.c_str(), t0, t0 + dur, xlo, xhi, ms.x_min_m,
-                ms.x_max_m, ms.y_min_m, ms.y_max_m, ms.depth_m);
+                ms.x_max_m, ms.y_min_m, ms.y_max_m, ms.depth_m, ms.absorbing_layer_m);
     // Resolution check before stepping.
     std::vector<std::string> warnings;
     gc.local_time_stepping = c.lts;

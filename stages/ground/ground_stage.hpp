@@ -32,6 +32,10 @@ struct GroundCase {
   bool springs = true, lts = true;
   std::string damping = "band-limited";
   double cutoff = 0;
+  /// Absorbing layer outside the margins: "none", "auto" (7.5 shear wavelengths at f_max of the slowest soil
+  /// layer) or a thickness in m; its round-trip amplitude and element growth (sem::GroundModelSpec).
+  std::string absorbing_layer = "none";
+  double absorbing_amplitude = 0.1, absorbing_growth = 3;
 };
 
 /// Binds every key of the ground stage to `c`.

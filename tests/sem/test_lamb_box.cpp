@@ -74,6 +74,7 @@ TEST(SemLamb, LayeredWithEqualLayersReproducesHomogeneous) {
   c.receiver_distances_m = {4, 8};
   c.size_m = 2.0;
   c.extent_m = 14;
+  c.absorbing_layer_m = 0;  // dashpots only: the same grid whatever the layers (the layer grades the partition)
   c.duration_s = 0.25;
   c.dt_s = 3e-4;  // one step for all three runs, so that the histories compare sample by sample
   std::ostringstream log;

@@ -196,6 +196,7 @@ TEST(SemGroundModel, NoRoadModelReproducesLambLayered) {
   lc.layers = {{1.5, soil1}, {0, soil2}};
   lc.receiver_distances_m = {3, 5};
   lc.size_m = 1.0, lc.extent_m = 7, lc.quarter = false, lc.duration_s = 0.12, lc.f0_hz = 30, lc.progress = false;
+  lc.absorbing_layer_m = 0;  // the ground model below has the dashpots alone
   std::ostringstream log;
   const auto lamb = run_point_load_box(lc, log);
   GroundModelSpec s;

@@ -25,6 +25,50 @@ std::vector<double> partition(double a, double b, double h_m, std::vector<double
   return edges;
 }
 
+std::vector<double> partition(double a, double b, double h_m, std::vector<double> breaks, double layer_lo, double layer_hi,
+                              double growth) {
+  if (!(b > a) || !(h_m > 0) || !(growth >= 1) || layer_lo < 0 || layer_hi < 0)
+    throw std::invalid_argument("partition: need a < b, h > 0, growth >= 1 and layers >= 0");
+  if ((layer_lo == 0 && layer_hi == 0) || growth == 1) return partition(a, b, h_m, std::move(breaks));
+  const auto size = [&](double x) {
+    double d = 0;  // relative depth into a layer
+    if (layer_lo > 0) d = std::max(d, (layer_lo - (x - a)) / layer_lo);
+    if (layer_hi > 0) d = std::max(d, (layer_hi - (b - x)) / layer_hi);
+    return h_m * (1 + (growth - 1) * std::clamp(d, 0.0, 1.0));
+  };
+  // The layers' inner edges are breaks too: the elements inside keep their size h (no stretching).
+  if (layer_lo > 0) breaks.push_back(a + layer_lo);
+  if (layer_hi > 0) breaks.push_back(b - layer_hi);
+  std::vector<double> pts{a};
+  std::sort(breaks.begin(), breaks.end());
+  const double tol = 1e-9 * (b - a);
+  for (double p : breaks)
+    if (p > a + tol && p < b - tol && p > pts.back() + tol) pts.push_back(p);
+  pts.push_back(b);
+  std::vector<double> edges{a};
+  constexpr int kSamples = 400;
+  for (std::size_t s = 0; s + 1 < pts.size(); ++s) {
+    const double p = pts[s], len = pts[s + 1] - p;
+    // Cumulative integral of dx / size by the trapezoidal rule (size is piecewise linear, so this is close).
+    std::vector<double> cum(kSamples + 1, 0.0);
+    for (int i = 1; i <= kSamples; ++i) {
+      const double x0 = p + len * (i - 1) / kSamples, x1 = p + len * i / kSamples;
+      cum[std::size_t(i)] = cum[std::size_t(i - 1)] + 0.5 * (x1 - x0) * (1 / size(x0) + 1 / size(x1));
+    }
+    const double total = cum.back();
+    const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(total - 1e-9)));
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const double target = total * double(k) / double(n);
+      while (cum[i + 1] < target) ++i;
+      const double f = (target - cum[i]) / (cum[i + 1] - cum[i]);
+      edges.push_back(p + len * (double(i) + f) / kSamples);
+    }
+    edges.push_back(pts[s + 1]);
+  }
+  return edges;
+}
+
 std::vector<double> node_coordinates(const std::vector<double>& edges, const Gll& gll) {
   const int n = gll.order;
   std::vector<double> out;

@@ -1,7 +1,8 @@
-// ElasticBox: GLL mass, Lysmer-Kuhlemeyer dashpots and boundary springs on the box faces, symmetry
-// constraints, and the coloured, OpenMP-parallel element loop around the brick kernel.
+// ElasticBox: GLL mass, Lysmer-Kuhlemeyer dashpots and boundary springs on the box faces, the absorbing
+// layer inside them, symmetry constraints, and the coloured, OpenMP-parallel element loop around the brick kernel.
 #include "roadvib/sem/elastic_box.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -244,6 +245,68 @@ void ElasticBox::set_boundary_springs(const std::array<double, 3>& src, double a
         if (ey + 1 == g.ney() && g.faces[y_max] == Face::absorbing) face(1, false, hx, hz);
         if (ez == 0 && g.faces[z_min] == Face::absorbing) face(2, true, hx, hy);
       }
+}
+
+double AbsorbingLayer::alpha_max_per_s(double cs) const {
+  return (power + 1) * cs * std::log(1 / round_trip_amplitude) / thickness_m;  // see the header
+}
+
+void ElasticBox::add_absorbing_layer(const AbsorbingLayer& layer) {
+  const BoxGrid& g = grid_;
+  for (std::size_t i = 0; i < layer_damping_.size(); ++i) dashpot_[i] -= fixed_[i] ? 0.0 : layer_damping_[i];  // replaces a layer
+  layer_damping_.assign(n_dofs(), 0);
+  if (layer.thickness_m <= 0) return;
+  if (!(layer.round_trip_amplitude > 0 && layer.round_trip_amplitude < 1) || layer.power < 0)
+    throw std::invalid_argument("ElasticBox: an absorbing layer needs 0 < round_trip_amplitude < 1 and power >= 0");
+  const double L = layer.thickness_m;
+  const std::vector<double>* edges[3] = {&g.x_m, &g.y_m, &g.z_m};
+  for (int axis = 0; axis < 3; ++axis) {
+    const bool lo = g.faces[std::size_t(2 * axis)] == Face::absorbing;
+    const bool hi = axis < 2 && g.faces[std::size_t(2 * axis + 1)] == Face::absorbing;
+    const double span = edges[axis]->back() - edges[axis]->front();
+    if ((lo || hi) && L * (lo && hi ? 2 : 1) >= span)
+      throw std::invalid_argument("ElasticBox: the absorbing layer is as thick as the box");
+  }
+  const auto xs = node_coordinates(g.x_m, gll_), ys = node_coordinates(g.y_m, gll_), zs = node_coordinates(g.z_m, gll_);
+  // Depth into the layer along one axis: the deepest of the absorbing faces' (the corners take the larger).
+  auto depth = [&](int axis, double x) {
+    const auto& e = *edges[axis];
+    double d = 0;
+    if (g.faces[std::size_t(2 * axis)] == Face::absorbing) d = std::max(d, L - (x - e.front()));
+    if (axis < 2 && g.faces[std::size_t(2 * axis + 1)] == Face::absorbing) d = std::max(d, L - (e.back() - x));
+    return std::min(d, L);
+  };
+  std::vector<double> dx(xs.size()), dy(ys.size()), dz(zs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) dx[i] = depth(0, xs[i]);
+  for (std::size_t i = 0; i < ys.size(); ++i) dy[i] = depth(1, ys[i]);
+  for (std::size_t i = 0; i < zs.size(); ++i) dz[i] = depth(2, zs[i]);
+  const int n = g.order;
+  const auto& w = gll_.w;
+  for (std::size_t ez = 0; ez < g.nez(); ++ez)
+    for (std::size_t ey = 0; ey < g.ney(); ++ey)
+      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
+        const std::size_t e = g.element(ex, ey, ez);
+        if (is_void(e)) continue;
+        const double hx = g.x_m[ex + 1] - g.x_m[ex], hy = g.y_m[ey + 1] - g.y_m[ey], hz = g.z_m[ez + 1] - g.z_m[ez];
+        const ElementNodes nodes{g, ex, ey, ez};
+        for (int c = 0; c <= n; ++c) {
+          const auto& m = regions_[level_region(e, c)];
+          const double amax = layer.alpha_max_per_s(m.cs_m_s());
+          const std::size_t iz = ez * std::size_t(n) + std::size_t(c);
+          for (int b = 0; b <= n; ++b)
+            for (int a = 0; a <= n; ++a) {
+              const std::size_t ix = ex * std::size_t(n) + std::size_t(a), iy = ey * std::size_t(n) + std::size_t(b);
+              const double d = std::max({dx[ix], dy[iy], dz[iz]});
+              if (d <= 0) continue;
+              const double alpha = amax * std::pow(d / L, layer.power);
+              const double mass = m.rho_kg_m3 * w[a] * w[b] * w[c] * hx * hy * hz / 8;  // this element's share
+              const std::size_t nd = nodes(a, b, c);
+              for (int k = 0; k < 3; ++k) layer_damping_[dof(nd, k)] += alpha * mass;
+            }
+        }
+      }
+  for (std::size_t i = 0; i < n_dofs(); ++i)
+    if (!fixed_[i]) dashpot_[i] += layer_damping_[i];
 }
 
 namespace {

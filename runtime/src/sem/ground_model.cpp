@@ -42,8 +42,13 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
   g.order = n;
   std::vector<double> xb = s.x_breaks_m, yb = s.y_breaks_m;
   if (!s.road.empty()) yb.push_back(ry0), yb.push_back(ry1);
-  g.x_m = partition(s.x_min_m, s.x_max_m, hxy, xb);
-  g.y_m = partition(s.y_min_m, s.y_max_m, hxy, yb);
+  const double al = s.absorbing_layer_m, ag = s.absorbing_growth;
+  require(al >= 0 && 2 * al < s.x_max_m - s.x_min_m && 2 * al < s.y_max_m - s.y_min_m && al < s.depth_m,
+          "absorbing_layer_m", fmt::format("the absorbing layer ({:g} m) must be thinner than half the box", al));
+  require(ag >= 1 && s.absorbing_amplitude > 0 && s.absorbing_amplitude < 1, "absorbing_layer_m",
+          "the layer's growth must be >= 1 and its amplitude in (0, 1)");
+  g.x_m = partition(s.x_min_m, s.x_max_m, hxy, xb, al, al, ag);
+  g.y_m = partition(s.y_min_m, s.y_max_m, hxy, yb, al, al, ag);
   // z: soil layers bottom-up, each with its own element size, then the road's element groups.
   std::vector<double> z{-s.depth_m};
   std::vector<double> tops;  // layer tops, bottom-up
@@ -58,8 +63,10 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
     for (std::size_t k = segs.size(); k-- > 0;) {
       const auto [b, t] = segs[k];
       const double h = s.size_m > 0 ? s.size_m : h_of(s.soil[k].material);
-      const auto m = static_cast<int>(std::max(1.0, std::ceil((t - b) / h - 1e-9)));
-      for (int j = 1; j <= m; ++j) z.push_back(j == m ? t : b + (t - b) * j / m);
+      // The half-space's elements grow through the absorbing layer at the bottom (the part of it there).
+      const double lo = k + 1 == segs.size() ? std::min(al, t - b) : 0.0;
+      const auto part = partition(b, t, h, {}, lo, 0.0, lo > 0 ? ag : 1.0);
+      z.insert(z.end(), part.begin() + 1, part.end());
     }
   }
   std::vector<std::pair<double, double>> road_elems;  // (bottom, top) of the road's element slabs
@@ -132,6 +139,7 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
     }
   }
   GroundModel gm{ElasticBox(g, regions, region, layered), road_t, ry0, ry1, std::move(road_element)};
+  if (al > 0) gm.box.add_absorbing_layer({al, s.absorbing_amplitude, 2});
   return gm;
 }
 

@@ -24,10 +24,13 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   require(std::isfinite(c.f0_hz) && c.f0_hz > 0, "--ricker-f0-hz", "must be positive");
   require(std::isfinite(c.force_N), "--force-n", "must be finite");
   require(c.order >= 1 && c.order <= 8, "--order", fmt::format("the spectral-element order must be 1..8, got {}", c.order));
-  require(c.t0_s >= 0 && c.duration_s >= 0 && c.dt_s >= 0 && c.fmax_hz >= 0 && c.size_m >= 0 && c.extent_m >= 0,
-          "options", "--t0-s, --duration-s, --dt-s, --fmax-hz, --size-m, --extent-m must not be negative");
+  require(c.t0_s >= 0 && c.duration_s >= 0 && c.dt_s >= 0 && c.fmax_hz >= 0 && c.size_m >= 0 && c.extent_m >= 0 && c.depth_m >= 0,
+          "options", "--t0-s, --duration-s, --dt-s, --fmax-hz, --size-m, --extent-m, --depth-m must not be negative");
   require(c.snapshot_every >= 0, "--snapshot-every", "must not be negative");
   require(c.snapshot_part == "surface" || c.snapshot_part == "volume", "--snapshot-part", "must be surface or volume");
+  require(std::isfinite(c.absorbing_layer_m), "--absorbing-layer-m", "must be finite");
+  require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]");
+  require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)");
   require(c.points_per_wavelength > 0, "--points-per-wavelength", "must be positive");
   require(!c.receiver_distances_m.empty(), "--receivers-m", "at least one receiver");
   for (std::size_t i = 0; i + 1 < c.layers.size(); ++i)
@@ -40,7 +43,16 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   if (c.size_m == 0) c.size_m = c.order * cs_min / c.fmax_hz / c.points_per_wavelength;
   const double rmax = *std::max_element(c.receiver_distances_m.begin(), c.receiver_distances_m.end());
   for (double r : c.receiver_distances_m) require(r >= 0 && std::isfinite(r), "--receivers-m", "distances must be >= 0");
-  if (c.extent_m == 0) c.extent_m = std::max(1.5 * rmax, 4 * c.size_m);
+  const double layer_auto = kAutoLayerWavelengths * cs_min / c.fmax_hz;
+  if (c.extent_m == 0) {
+    if (c.absorbing_layer_m < 0) c.absorbing_layer_m = layer_auto;
+    c.extent_m = std::max(rmax + c.absorbing_layer_m, 4 * c.size_m);
+  } else if (c.absorbing_layer_m < 0) {
+    c.absorbing_layer_m = std::clamp(c.extent_m - rmax, 0.0, layer_auto);
+  }
+  if (c.depth_m == 0) c.depth_m = c.extent_m;
+  require(c.absorbing_layer_m < c.extent_m, "--absorbing-layer-m",
+          fmt::format("{:g} m is not less than the box half-width {:g} m", c.absorbing_layer_m, c.extent_m));
   require(rmax <= c.extent_m, "--receivers-m",
           fmt::format("receiver at {:g} m lies outside the model (box half-width {:g} m)", rmax, c.extent_m));
   if (c.duration_s == 0) c.duration_s = c.t0_s + rmax / (0.9 * cs_min) + 2 / c.f0_hz;
@@ -56,12 +68,13 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   BoxGrid g;
   g.order = c.order;
   const double L = c.extent_m;
-  g.x_m = partition(c.quarter ? 0.0 : -L, L, c.size_m);
-  g.y_m = partition(c.quarter ? 0.0 : -L, L, c.size_m);
+  const double al = c.absorbing_layer_m, ag = c.absorbing_growth;
+  g.x_m = partition(c.quarter ? 0.0 : -L, L, c.size_m, {}, c.quarter ? 0.0 : al, al, ag);
+  g.y_m = partition(c.quarter ? 0.0 : -L, L, c.size_m, {}, c.quarter ? 0.0 : al, al, ag);
   std::vector<double> breaks;
   double depth = 0;
   for (std::size_t i = 0; i + 1 < c.layers.size(); ++i) breaks.push_back(-(depth += c.layers[i].thickness_m));
-  g.z_m = partition(-L, 0.0, c.size_m, breaks);
+  g.z_m = partition(-c.depth_m, 0.0, c.size_m, breaks, al, 0.0, ag);
   if (c.quarter) g.faces[x_min] = g.faces[y_min] = Face::symmetry;
   std::vector<fem::Material> regions;
   for (const auto& l : c.layers) regions.push_back(l.material);
@@ -77,7 +90,8 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
     for (std::size_t ey = 0; ey < g.ney(); ++ey)
       for (std::size_t ex = 0; ex < g.nex(); ++ex) region[g.element(ex, ey, ez)] = r;
   }
-  const ElasticBox box(g, regions, region);
+  ElasticBox box(g, regions, region);
+  if (c.absorbing_layer_m > 0) box.add_absorbing_layer({c.absorbing_layer_m, c.absorbing_amplitude});
   res.n_elements = g.n_elements(), res.n_nodes = g.n_nodes(), res.n_dofs = box.n_dofs();
   const double lambda_max = max_eigenvalue(box);
   const double dt_stable = stable_step_s(box, 1.05 * lambda_max);
@@ -106,9 +120,10 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   const double share = c.quarter ? 0.25 : 1.0;
   const auto n_steps = static_cast<std::size_t>(std::ceil(c.duration_s / dt - 1e-9)) + 1;
   log << fmt::format("spectral-element box: order {}, {} elements ({} x {} x {}), {} nodes, {} DOF{}; h = {:.3g} m, box "
-                     "{:g} m; dt = {:.4g} s (stable {:.4g} s), {} steps\n",
+                     "{:g} m, {:g} m deep, absorbing layer {:g} m (elements growing to {:g} h); dt = {:.4g} s (stable {:.4g} s), {} steps\n",
                      c.order, res.n_elements, g.nex(), g.ney(), g.nez(), res.n_nodes, res.n_dofs,
-                     c.quarter ? " (one quarter, symmetry planes x = 0 and y = 0)" : "", c.size_m, L, dt,
+                     c.quarter ? " (one quarter, symmetry planes x = 0 and y = 0)" : "", c.size_m, L, c.depth_m,
+                     c.absorbing_layer_m, c.absorbing_layer_m > 0 ? c.absorbing_growth : 1.0, dt,
                      stepper.stable_dt(), n_steps);
   for (const auto& w : res.warnings) log << "warning: " << w << "\n";
   res.setup_s = setup.seconds();

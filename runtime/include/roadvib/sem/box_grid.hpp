@@ -40,6 +40,13 @@ struct BoxGrid {
 /// inside (a, b) (e.g. layer interfaces): each interval between breaks gets ceil(length / h) elements.
 std::vector<double> partition(double a, double b, double h_m, std::vector<double> breaks = {});
 
+/// The same with elements that grow through an absorbing layer at either end (ElasticBox::add_absorbing_layer:
+/// the waves there are being damped out, so they need less resolution): size h inside, h (1 + (growth - 1) d / L)
+/// at depth d into a layer of thickness L = layer_lo_m at a or layer_hi_m at b (0: none). Each interval
+/// between breaks gets ceil(integral of dx / size) elements, placed where that integral takes equal steps.
+std::vector<double> partition(double a, double b, double h_m, std::vector<double> breaks, double layer_lo_m,
+                              double layer_hi_m, double growth);
+
 /// Coordinates of the GLL nodes along one axis (edges + mapped GLL points), size n_elements * N + 1.
 std::vector<double> node_coordinates(const std::vector<double>& edges, const Gll& gll);
 

@@ -1,7 +1,8 @@
 // Isotropic elastic spectral elements on a BoxGrid: diagonal (GLL) mass, matrix-free stiffness action by sum
 // factorisation, Lysmer-Kuhlemeyer (1969) dashpots on the absorbing faces (diagonal: the faces are
 // axis-aligned, so the normal is a coordinate axis), optional boundary springs (viscous-spring
-// boundary, Liu et al. 2006), stiffness-proportional damping C = beta K per region (paper eqs. 1-3).
+// boundary, Liu et al. 2006), stiffness-proportional damping C = beta K per region (paper eqs. 1-3), and an
+// optional absorbing layer inside the absorbing faces (mass-proportional damping that grows towards them).
 //
 // The element force is f_e = sum_q w_q |J| B_q^T sigma(B_q u_e) with GLL quadrature on the GLL nodes
 // (Komatitsch and Tromp, GJI 139 (1999) 806, eqs. 39-45); for a brick J = diag(hx, hy, hz) / 2.
@@ -27,6 +28,22 @@ struct ElementSet {
     for (const auto& l : by_colour) n += l.size();
     return n;
   }
+};
+
+/// An absorbing layer of increasing damping along the absorbing faces (a sponge: Israeli and Orszag,
+/// J. Comput. Phys. 41 (1981) 115; Semblat, Lenti and Gandomzadeh, Int. J. Numer. Meth. Eng. 85 (2011) 1543):
+/// a damping force alpha(d) m v on every node, d the node's depth into the layer (0 at its inner edge,
+/// thickness_m at the box face), alpha(d) = alpha_max (d / L)^power. Mass-proportional damping is diagonal,
+/// so it joins the dashpots in the explicit step without touching the stable step. For alpha << omega a
+/// wave of speed c decays as exp(-alpha x / (2 c)) at every frequency, so the round trip through the layer
+/// (in and back out) leaves exp(-alpha_max L / ((power + 1) c)) of its amplitude: alpha_max is chosen per
+/// material so that this is `round_trip_amplitude` for its shear (and so nearly its Rayleigh) wave.
+struct AbsorbingLayer {
+  double thickness_m = 0;             ///< L; 0: no layer
+  double round_trip_amplitude = 1e-3; ///< R: amplitude left after the shear wave's round trip, in (0, 1)
+  int power = 2;                      ///< the profile's exponent (quadratic: small reflection from the ramp)
+  /// alpha_max, 1/s, for a material of shear speed cs.
+  double alpha_max_per_s(double cs_m_s) const;
 };
 
 class ElasticBox {
@@ -74,6 +91,12 @@ class ElasticBox {
   /// Vib. 5 (2006) 93).
   void set_boundary_springs(const std::array<double, 3>& source_m, double alpha_n = 1.33, double alpha_t = 0.67);
 
+  /// Adds the absorbing layer's damping (AbsorbingLayer above) to the dashpots of every node within
+  /// layer.thickness_m of an absorbing face. Throws std::invalid_argument for a layer thicker than the box.
+  void add_absorbing_layer(const AbsorbingLayer& layer);
+  /// The layer's damping per DOF, N s/m (included in dashpot_n_s_m; zero without a layer).
+  const std::vector<double>& layer_damping_n_s_m() const { return layer_damping_; }
+
   /// f -= K (u + beta v) over all elements (beta of each element's region; v may be null: f -= K u).
   /// The constrained DOFs of f are left as they are (callers ignore them). Threads: OpenMP.
   void subtract_internal_force(const double* u, const double* v, double* f) const;
@@ -95,7 +118,7 @@ class ElasticBox {
   static constexpr std::uint32_t kUniform = 0xffffffffu;
   std::vector<std::uint32_t> layer_index_;                 // per element: kUniform or index into layered_
   std::vector<std::vector<std::uint16_t>> layered_;
-  std::vector<double> mass_, dashpot_, spring_;
+  std::vector<double> mass_, dashpot_, spring_, layer_damping_;
   std::vector<std::uint8_t> fixed_;
   bool has_beta_ = false;
 };

@@ -31,6 +31,12 @@ struct GroundModelSpec {
   double points_per_wavelength = 6;
   double size_m = 0;                  ///< 0: from the resolution target; else the element edge in x, y
   std::vector<double> x_breaks_m, y_breaks_m;  ///< extra grid lines
+  /// Absorbing layer (ElasticBox::add_absorbing_layer) inside the box's x, y faces and its bottom, of this
+  /// thickness (0: none), with elements growing to absorbing_growth times their inner size. The box's
+  /// extents include the layer.
+  double absorbing_layer_m = 0;
+  double absorbing_amplitude = 0.1;
+  double absorbing_growth = 3;
 };
 
 struct GroundModel {

@@ -16,6 +16,12 @@
 
 namespace roadvib::sem {
 
+/// The automatic absorbing layer's thickness in shear wavelengths at f_max of the slowest layer: the thinnest
+/// that keeps Lamb's layered problem, damped and elastic, within 1.5 % at 4-24 m (see docs/ground-accuracy-study.md).
+inline constexpr double kAutoLayerWavelengths = 7.5;
+/// The automatic element growth through the absorbing layer (size at the box faces over the size inside).
+inline constexpr double kAutoLayerGrowth = 3;
+
 struct PointLoadBoxCase {
   std::vector<ground::Layer> layers;  ///< top first; the last is the half-space
   double f0_hz = 15.0, t0_s = 0, force_N = 1000.0;
@@ -26,7 +32,14 @@ struct PointLoadBoxCase {
   int order = 4;             ///< polynomial order of the spectral elements
   double size_m = 0;         ///< element edge; 0 -> order lambda_S(f_max) / points_per_wavelength
   double points_per_wavelength = 6;  ///< GLL intervals per shear wavelength at f_max (default size)
-  double extent_m = 0;       ///< half-width and depth of the box; 0 -> 1.5 r_max (at least 4 element sizes)
+  double extent_m = 0;       ///< half-width of the box; 0 -> r_max + the absorbing layer (at least 4 element sizes)
+  double depth_m = 0;        ///< depth of the box; 0 -> extent_m
+  /// Thickness of the absorbing layer inside the box's absorbing faces (ElasticBox::add_absorbing_layer); 0: none;
+  /// < 0: automatic, kAutoLayerWavelengths shear wavelengths at f_max of the slowest layer (with a given extent_m,
+  /// at most extent_m - r_max, so that no receiver lies inside the layer).
+  double absorbing_layer_m = -1;
+  double absorbing_amplitude = 0.1;  ///< the layer's round-trip amplitude (AbsorbingLayer)
+  double absorbing_growth = kAutoLayerGrowth;      ///< element size at the box face / inside (graded partition)
   bool quarter = true;       ///< model one quarter (symmetry planes x = 0, y = 0)
   bool progress = true;
   int snapshot_every = 0;              ///< VTU snapshot every N steps (0: none)
