@@ -23,11 +23,15 @@ ground::ResolutionReport box_resolution(const ElasticBox& box, double fmax, doub
     rep.regions.push_back(r);
   }
   std::vector<double> h_sum(rep.regions.size(), 0.0);
+  std::size_t in_layer = 0;
+  for (std::size_t e = 0; e < g.n_elements(); ++e) in_layer += !box.is_void(e) && box.in_absorbing_layer(e);
+  if (in_layer > 0)
+    rep.elements += fmt::format(" ({} elements of the {:g} m absorbing layer left out)", in_layer, box.absorbing_layer_m());
   for (std::size_t ez = 0; ez < g.nez(); ++ez)
     for (std::size_t ey = 0; ey < g.ney(); ++ey)
       for (std::size_t ex = 0; ex < g.nex(); ++ex) {
         const std::size_t e = g.element(ex, ey, ez);
-        if (box.is_void(e)) continue;
+        if (box.is_void(e) || box.in_absorbing_layer(e)) continue;
         const double h[3] = {g.x_m[ex + 1] - g.x_m[ex], g.y_m[ey + 1] - g.y_m[ey], g.z_m[ez + 1] - g.z_m[ez]};
         const double h_long = std::max({h[0], h[1], h[2]}), h_short = std::min({h[0], h[1], h[2]});
         const double dt_e = fine && (*fine)[e] ? dt / substeps : dt;  // the fine elements' substep

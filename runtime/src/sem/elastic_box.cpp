@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "brick_kernel.hpp"
@@ -255,6 +256,8 @@ void ElasticBox::add_absorbing_layer(const AbsorbingLayer& layer) {
   const BoxGrid& g = grid_;
   for (std::size_t i = 0; i < layer_damping_.size(); ++i) dashpot_[i] -= fixed_[i] ? 0.0 : layer_damping_[i];  // replaces a layer
   layer_damping_.assign(n_dofs(), 0);
+  layer_element_.clear();
+  layer_thickness_ = 0;
   if (layer.thickness_m <= 0) return;
   if (!(layer.round_trip_amplitude > 0 && layer.round_trip_amplitude < 1) || layer.power < 0)
     throw std::invalid_argument("ElasticBox: an absorbing layer needs 0 < round_trip_amplitude < 1 and power >= 0");
@@ -268,14 +271,30 @@ void ElasticBox::add_absorbing_layer(const AbsorbingLayer& layer) {
       throw std::invalid_argument("ElasticBox: the absorbing layer is as thick as the box");
   }
   const auto xs = node_coordinates(g.x_m, gll_), ys = node_coordinates(g.y_m, gll_), zs = node_coordinates(g.z_m, gll_);
-  // Depth into the layer along one axis: the deepest of the absorbing faces' (the corners take the larger).
-  auto depth = [&](int axis, double x) {
+  // Depth into the layer along one axis (negative: inside the box's interior), the deepest of the absorbing
+  // faces' (the corners take the larger).
+  auto raw_depth = [&](int axis, double x) {
     const auto& e = *edges[axis];
-    double d = 0;
+    double d = -std::numeric_limits<double>::infinity();
     if (g.faces[std::size_t(2 * axis)] == Face::absorbing) d = std::max(d, L - (x - e.front()));
     if (axis < 2 && g.faces[std::size_t(2 * axis + 1)] == Face::absorbing) d = std::max(d, L - (e.back() - x));
     return std::min(d, L);
   };
+  auto depth = [&](int axis, double x) { return std::max(0.0, raw_depth(axis, x)); };
+  // Elements wholly inside the layer: even their innermost corner lies in it.
+  layer_thickness_ = L;
+  layer_element_.assign(g.n_elements(), 0);
+  for (std::size_t ez = 0; ez < g.nez(); ++ez)
+    for (std::size_t ey = 0; ey < g.ney(); ++ey)
+      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
+        double inner = std::numeric_limits<double>::infinity();
+        for (int c = 0; c < 8; ++c) {
+          const double d = std::max({raw_depth(0, g.x_m[ex + (c & 1)]), raw_depth(1, g.y_m[ey + ((c >> 1) & 1)]),
+                                     raw_depth(2, g.z_m[ez + ((c >> 2) & 1)])});
+          inner = std::min(inner, d);
+        }
+        layer_element_[g.element(ex, ey, ez)] = inner >= -1e-9 * L;
+      }
   std::vector<double> dx(xs.size()), dy(ys.size()), dz(zs.size());
   for (std::size_t i = 0; i < xs.size(); ++i) dx[i] = depth(0, xs[i]);
   for (std::size_t i = 0; i < ys.size(); ++i) dy[i] = depth(1, ys[i]);

@@ -1,7 +1,8 @@
 // The resolution report of a spectral-element box (ground/resolution.hpp): per region its elements' sizes
 // (an element's size: its longest edge), order N and the Courant number Cp dt / (dx_GLL h_min) of the step,
 // dx_GLL the smallest GLL interval of the reference edge; target 5 GLL points per shear wavelength on the
-// largest element. Void elements are left out; a layered element counts once in every region of its GLL
+// largest element. Void elements and those wholly inside the absorbing layer (where the waves are being damped
+// out and the elements grow on purpose) are left out; a layered element counts once in every region of its GLL
 // levels.
 #pragma once
 

@@ -96,6 +96,10 @@ class ElasticBox {
   void add_absorbing_layer(const AbsorbingLayer& layer);
   /// The layer's damping per DOF, N s/m (included in dashpot_n_s_m; zero without a layer).
   const std::vector<double>& layer_damping_n_s_m() const { return layer_damping_; }
+  /// true for an element wholly inside the absorbing layer (its waves are being damped out: the resolution
+  /// check leaves it out).
+  bool in_absorbing_layer(std::size_t element) const { return !layer_element_.empty() && layer_element_[element]; }
+  double absorbing_layer_m() const { return layer_thickness_; }
 
   /// f -= K (u + beta v) over all elements (beta of each element's region; v may be null: f -= K u).
   /// The constrained DOFs of f are left as they are (callers ignore them). Threads: OpenMP.
@@ -119,6 +123,8 @@ class ElasticBox {
   std::vector<std::uint32_t> layer_index_;                 // per element: kUniform or index into layered_
   std::vector<std::vector<std::uint16_t>> layered_;
   std::vector<double> mass_, dashpot_, spring_, layer_damping_;
+  std::vector<std::uint8_t> layer_element_;
+  double layer_thickness_ = 0;
   std::vector<std::uint8_t> fixed_;
   bool has_beta_ = false;
 };
