@@ -110,18 +110,7 @@ int main(int argc, char** argv) {
       bc.duration_s = o.duration, bc.fmax_hz = o.fmax, bc.dt_s = o.dt, bc.order = o.order == 0 ? 4 : o.order;
       bc.size_m = o.size, bc.points_per_wavelength = o.ppw, bc.extent_m = o.extent, bc.quarter = o.symmetry == "quarter";
       bc.depth_m = o.depth;
-      const std::string layer_expected =
-          fmt::format("expected a thickness >= 0 m, auto or none, got '{}'", o.absorbing_layer);
-      if (o.absorbing_layer == "auto" || o.absorbing_layer == "none") {
-        bc.absorbing_layer_m = o.absorbing_layer == "auto" ? -1.0 : 0.0;
-      } else {
-        try {
-          bc.absorbing_layer_m = ground::number(o.absorbing_layer, "--absorbing-layer-m");
-        } catch (const InputError&) {
-          throw InputError("--absorbing-layer-m", layer_expected);
-        }
-        require(bc.absorbing_layer_m >= 0, "--absorbing-layer-m", layer_expected);
-      }
+      bc.absorbing_layer_m = ground::absorbing_layer_thickness(o.absorbing_layer, "--absorbing-layer-m", -1.0);  // -1: automatic
       bc.absorbing_amplitude = o.absorbing_amplitude;
       bc.absorbing_growth = o.absorbing_growth;
       bc.snapshot_every = o.snapshot_every, bc.snapshot_part = o.snapshot_part;

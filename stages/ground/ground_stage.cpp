@@ -226,20 +226,9 @@ void run_ground_stage(const GroundCase& c) {
     ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - c.y_margin;
     ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + c.y_margin;
     // The absorbing layer lies outside the margins: each absorbing face moves out by its thickness.
-    double layer = 0;
-    if (c.absorbing_layer == "auto") {
-      double cs_min = std::numeric_limits<double>::infinity();
-      for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
-      layer = 7.5 * cs_min / c.fmax;
-    } else if (c.absorbing_layer != "none") {
-      const std::string expected = "expected a thickness >= 0 m, auto or none, got '" + c.absorbing_layer + "'";
-      try {
-        layer = ground::number(c.absorbing_layer, "--absorbing-layer-m");
-      } catch (const InputError&) {
-        throw InputError("--absorbing-layer-m", expected);
-      }
-      require(layer >= 0, "--absorbing-layer-m", expected);
-    }
+    double cs_min = std::numeric_limits<double>::infinity();
+    for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+    const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
     require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
     require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
     ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;

@@ -31,6 +31,20 @@ double number(const std::string& text, const std::string& item) {
   }
 }
 
+double absorbing_layer_thickness(const std::string& text, const std::string& option, double automatic_m) {
+  if (text == "auto") return automatic_m;
+  if (text == "none") return 0;
+  const std::string expected = "expected a thickness >= 0 m, auto or none, got '" + text + "'";
+  double v = 0;
+  try {
+    v = number(text, option);
+  } catch (const InputError&) {
+    throw InputError(option, expected);
+  }
+  if (!(v >= 0) || !std::isfinite(v)) throw InputError(option, expected);
+  return v;
+}
+
 namespace {
 std::string join(const std::vector<std::string>& parts, const char* sep) {
   std::string out;

@@ -8,14 +8,22 @@
 
 namespace roadvib::sem {
 
-std::vector<double> partition(double a, double b, double h_m, std::vector<double> breaks) {
-  if (!(b > a) || !(h_m > 0)) throw std::invalid_argument("partition: need a < b and h > 0");
+namespace {
+/// a, the breaks strictly inside (a, b) in ascending order without repeats, b.
+std::vector<double> segment_points(double a, double b, std::vector<double> breaks) {
   std::vector<double> pts{a};
   std::sort(breaks.begin(), breaks.end());
   const double tol = 1e-9 * (b - a);
   for (double p : breaks)
     if (p > a + tol && p < b - tol && p > pts.back() + tol) pts.push_back(p);
   pts.push_back(b);
+  return pts;
+}
+}  // namespace
+
+std::vector<double> partition(double a, double b, double h_m, std::vector<double> breaks) {
+  if (!(b > a) || !(h_m > 0)) throw std::invalid_argument("partition: need a < b and h > 0");
+  const auto pts = segment_points(a, b, std::move(breaks));
   std::vector<double> edges{a};
   for (std::size_t s = 0; s + 1 < pts.size(); ++s) {
     const double len = pts[s + 1] - pts[s];
@@ -39,12 +47,7 @@ std::vector<double> partition(double a, double b, double h_m, std::vector<double
   // The layers' inner edges are breaks too: the elements inside keep their size h (no stretching).
   if (layer_lo > 0) breaks.push_back(a + layer_lo);
   if (layer_hi > 0) breaks.push_back(b - layer_hi);
-  std::vector<double> pts{a};
-  std::sort(breaks.begin(), breaks.end());
-  const double tol = 1e-9 * (b - a);
-  for (double p : breaks)
-    if (p > a + tol && p < b - tol && p > pts.back() + tol) pts.push_back(p);
-  pts.push_back(b);
+  const auto pts = segment_points(a, b, std::move(breaks));
   std::vector<double> edges{a};
   constexpr int kSamples = 400;
   for (std::size_t s = 0; s + 1 < pts.size(); ++s) {

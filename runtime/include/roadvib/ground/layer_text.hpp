@@ -19,6 +19,10 @@ std::vector<std::string> split(const std::string& text, char sep, bool skip_empt
 /// The number in `text` (blanks may follow it); InputError(item, "not a number: 'TEXT'") otherwise.
 double number(const std::string& text, const std::string& item);
 
+/// An absorbing layer's thickness as the user wrote it: "auto" gives automatic_m, "none" 0, else a thickness
+/// >= 0 m; InputError(option, "expected a thickness >= 0 m, auto or none, got 'TEXT'") otherwise.
+double absorbing_layer_thickness(const std::string& text, const std::string& option, double automatic_m);
+
 /// One layer of a list as numbers: the thickness (infinity for the half-space) and the other fields.
 struct LayerRow {
   double thickness_m = 0;
