@@ -2,3 +2,8 @@
 if(TARGET roadvib_pipeline)
   roadvib_add_bench(bench_ground_response SOURCES ground_response_bench.cpp LIBS roadvib_pipeline CLI11::CLI11)
 endif()
+# The road-less moving-load case against the layered reference (errors, time, memory).
+if(TARGET roadvib_pipeline)
+  roadvib_add_bench(bench_moving_load SOURCES moving_load_bench.cpp
+                    LIBS roadvib_pipeline roadvib_post roadvib_layered_reference roadvib_lamb_reference CLI11::CLI11)
+endif()
