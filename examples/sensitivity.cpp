@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return command_line_exit(app, e);
   }
   return guarded("sensitivity", [&] {
     RunCase base = cli.load();

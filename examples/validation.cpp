@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return command_line_exit(app, e);
   }
   return guarded("validation", [&] {
     RunCase rc = cli.load();

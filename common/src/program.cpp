@@ -20,6 +20,10 @@ int guarded(const std::string& name, const std::function<int()>& body) {
   }
 }
 
+int command_line_exit(const CLI::App& app, const CLI::ParseError& e) {
+  return app.exit(e) == 0 ? 0 : 2;  // CLI11's own codes (e.g. 109 for an extra argument) folded into ours
+}
+
 int stage_main(const std::string& name, const std::string& description, int argc, char** argv, Schema& schema,
                const std::function<void(CLI::App&)>& extra, const std::function<int()>& run,
                const std::string& case_table) {
@@ -33,7 +37,7 @@ int stage_main(const std::string& name, const std::string& description, int argc
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return command_line_exit(app, e);
   }
   return guarded(name, [&] {
     if (!case_file.empty()) schema.apply_toml(case_file, case_table);

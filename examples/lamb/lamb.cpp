@@ -29,6 +29,7 @@
 #include "roadvib/ground/receivers.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
+#include "roadvib/sem/surface_wave_reflection.hpp"
 
 namespace {
 
@@ -41,6 +42,7 @@ struct Options {
   double depth = 0, absorbing_amplitude = 0.1, absorbing_growth = sem::kAutoLayerGrowth;
   double f0 = 15, t0 = 0, force = 1000, duration = 0, fmax = 0, dt = 0, size = 0, extent = 0, radius = 30, ppw = 6;
   int order = 0, snapshot_every = 0;
+  bool reflection_check = false;
   std::string snapshot_part = "surface", scheme = "implicit", explicit_mass = "auto";
 };
 
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
                   "(mass-proportional damping growing towards them), m | auto (7.5 shear wavelengths at f_max of the slowest layer) | none");
   opts.add("absorbing_amplitude", o.absorbing_amplitude, "box: amplitude left after a shear wave's round trip through the absorbing layer");
   opts.add("absorbing_growth", o.absorbing_growth, "box: element size at the box faces over the size inside (the elements grow through the absorbing layer)");
+  opts.add("reflection_check", o.reflection_check, "box: measure the border's reflection of a surface wave first (a plane-strain slab of the same soil, grid and layer; some seconds)");
   opts.add("symmetry", o.symmetry, "box: quarter (symmetry planes x = 0, y = 0) | none");
   opts.add("radius_m", o.radius, "hemisphere: radius, shell included, m");
   opts.add("scheme", o.scheme, "hemisphere: implicit (Newmark, consistent mass) | explicit (central difference, lumped mass)");
@@ -146,6 +149,19 @@ int main(int argc, char** argv) {
       t0 = input_t0;
     };
     if (o.mesh == "box") {
+      if (o.reflection_check) {
+        // The border's reflection of a surface wave, measured on a plane-strain slab of this soil, grid and
+        // layer (sem/surface_wave_reflection.hpp), before the run.
+        sem::SurfaceWaveReflectionCase rc;
+        rc.layers = bc.layers, rc.order = bc.order, rc.size_m = bc.size_m, rc.f0_hz = bc.f0_hz, rc.growth = bc.absorbing_growth;
+        const auto r = sem::measure_surface_wave_reflection(rc, {{bc.absorbing_layer_m, bc.absorbing_amplitude, 2}})[0];
+        std::printf("reflection check: a surface wave (Ricker %g Hz line load, receiver %.1f m, border %.1f m) gets back "
+                    "%.3f %% of its energy from the border (%s; target below 1 %%)\n",
+                    bc.f0_hz, r.receiver_x_m, r.border_x_m, 100 * r.returned_energy_fraction,
+                    bc.absorbing_layer_m > 0 ? fmt::format("{:g} m absorbing layer and dashpots", bc.absorbing_layer_m).c_str()
+                                             : "dashpots alone");
+        std::fflush(stdout);
+      }
       const auto res = sem::run_point_load_box(bc, std::cout, &dir);
       take(res.recorder, res.input.t0_s);
     } else {

@@ -1,6 +1,7 @@
 // The absorbing layer of the spectral-element box (ElasticBox::add_absorbing_layer) and the graded partition
 // through it: the damping profile against its formula, the step left alone, and the partition's sizes. What
-// the layer buys is measured against the layered-soil reference by `lamb --layers` (docs/ground-accuracy-study.md).
+// the layer buys is measured against the layered-soil reference by `lamb --layers` (docs/ground-accuracy-study.md);
+// here, the energy a surface wave brings back from the border, with the layer and with the dashpots alone.
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
@@ -8,6 +9,8 @@
 
 #include "roadvib/sem/elastic_box.hpp"
 #include "roadvib/sem/explicit_stepper.hpp"
+#include "roadvib/sem/point_load_box.hpp"
+#include "roadvib/sem/surface_wave_reflection.hpp"
 
 using namespace roadvib;
 using namespace roadvib::sem;
@@ -88,4 +91,26 @@ TEST(AbsorbingLayer, DampingFollowsTheProfileAndLeavesTheStepAlone) {
   }
   EXPECT_DOUBLE_EQ(max_eigenvalue(box), lambda);
   EXPECT_THROW(box.add_absorbing_layer({25.0, 0.1, 2}), std::invalid_argument);
+}
+
+TEST(AbsorbingLayer, SurfaceWaveReturnsBelowOnePercentOfItsEnergy) {
+  // The validation case's layered soil at lamb's default resolution (order 4, 6 GLL intervals per shear
+  // wavelength of the top layer at 2.5 f0) and its default layer: 7.5 shear wavelengths at 2.5 f0, R = 0.1.
+  const std::vector<ground::Layer> soil{{1.5, fem::Material::from_speeds("layer_1", 130, 260, 1800, 0, "layer_1")},
+                                        {2.5, fem::Material::from_speeds("layer_2", 180, 360, 1850, 0, "layer_2")},
+                                        {0, fem::Material::from_speeds("half-space", 250, 500, 1900, 0, "half-space")}};
+  SurfaceWaveReflectionCase c;
+  c.layers = soil, c.f0_hz = 15;
+  const double fmax = 2.5 * c.f0_hz;
+  c.size_m = 4 * 130 / fmax / 6;
+  const auto r = measure_surface_wave_reflection(c, {{kAutoLayerWavelengths * 130 / fmax, 0.1, 2}, {0, 0.1, 2}});
+  const auto &with_layer = r[0], &dashpots = r[1];
+  std::printf("surface wave (Ricker 15 Hz line load, receiver at %.1f m, border at %.1f m, record %.2f s): energy "
+              "returned %.3f %% with the %.1f m absorbing layer, %.2f %% with the dashpots alone (%zu and %zu elements, "
+              "clean slab %zu)\n",
+              with_layer.receiver_x_m, with_layer.border_x_m, with_layer.record_s, 100 * with_layer.returned_energy_fraction,
+              kAutoLayerWavelengths * 130 / fmax, 100 * dashpots.returned_energy_fraction, with_layer.elements,
+              dashpots.elements, with_layer.clean_elements);
+  EXPECT_LT(with_layer.returned_energy_fraction, 0.01);
+  EXPECT_GT(dashpots.returned_energy_fraction, 3 * with_layer.returned_energy_fraction);  // the layer is what does it
 }

@@ -1,7 +1,7 @@
 // The skeleton every stage program shares: its schema's options on the command line, --case FILE (the
 // stage's TOML case), the run, and one exit-code convention: 0 done, 1 a failure during the run, 2 bad input
-// (an InputError: file and line or the option, and what was expected), CLI11's own code for --help and
-// malformed command lines. Messages go to stderr as "PROGRAM: error: ...".
+// (an InputError: file and line or the option, and what was expected; a malformed command line too), 0 for
+// --help. Messages go to stderr as "PROGRAM: error: ...".
 #pragma once
 
 #include <functional>
@@ -11,6 +11,7 @@
 
 namespace CLI {
 class App;
+class ParseError;
 }
 
 namespace roadvib {
@@ -31,6 +32,10 @@ int stage_program(const std::string& name, const std::string& section, const std
   schema_fn(s, c);
   return stage_main(name, description, argc, argv, s, {}, [&] { return run_fn(c), 0; });
 }
+
+/// Prints CLI11's message for a parse error (or the help) and returns the exit code of the convention above:
+/// 0 for --help, 2 for a malformed command line (an unknown option, an extra argument, a bad value).
+int command_line_exit(const CLI::App& app, const CLI::ParseError& e);
 
 /// Runs `body`, turning its exceptions into the exit-code convention above with "NAME: error: ..." on stderr.
 int guarded(const std::string& name, const std::function<int()>& body);
