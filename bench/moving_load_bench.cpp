@@ -4,7 +4,7 @@
 // with exact layer stiffness matrices) sums the same moving point loads on the same soil. Both vertical and
 // lateral velocities are low-passed by a zero-phase 4th-order Butterworth at 0.8 f_max. Prints, per receiver
 // (x = 0, y = -d), the PPV_z and PPV_y errors and the relative L2 errors of vx, vy, vz over the whole record, then
-// the ground step's time and memory.
+// the ground step's time and memory; writes the compared records to DIR/comparison.csv.
 //
 //   ./build/default/bench/bench_moving_load                                  # 50 Hz, the ground stage's defaults
 //   ./build/default/bench/bench_moving_load --absorbing-layer-m auto         # with the absorbing layer
@@ -140,6 +140,8 @@ int main(int argc, char** argv) {
   std::printf("  %8s %12s %12s %9s %12s %9s %9s %9s %9s\n", "d_m", "PPVz_ref", "PPVz", "dPPVz_%", "PPVy_ref", "dPPVy_%",
               "L2_vz_%", "L2_vy_%", "L2_vx_%");
   double worst_ppv = 0, worst_l2 = 0;
+  Table cmp;  // the compared (low-passed) records, for plots
+  cmp.add_column("t_s", t);
   for (std::size_t r = 0; r < dist.size(); ++r) {
     const std::string name = stages::receiver_name(dist[r]);
     std::vector<double> sz = lp(rec.data[rec.column(name + "_vz_m_s")]), sy = lp(rec.data[rec.column(name + "_vy_m_s")]),
@@ -147,6 +149,9 @@ int main(int argc, char** argv) {
     std::vector<double> rz, ry, rx;
     for (const auto& v : ref[r]) rz.push_back(v[0]), rx.push_back(v[1]), ry.push_back(v[2]);
     rz = lp(rz), ry = lp(ry), rx = lp(rx);
+    cmp.add_column(name + "_vz_ref_m_s", rz), cmp.add_column(name + "_vz_m_s", sz);
+    cmp.add_column(name + "_vy_ref_m_s", ry), cmp.add_column(name + "_vy_m_s", sy);
+    cmp.add_column(name + "_vx_ref_m_s", rx), cmp.add_column(name + "_vx_m_s", sx);
     const double pz = peak(rz), py = peak(ry);
     const double ez = 100 * (peak(sz) / pz - 1), ey = 100 * (peak(sy) / py - 1);
     const double lz = 100 * reference::relative_l2_error(t, sz, rz, t.front(), t.back());
@@ -155,6 +160,8 @@ int main(int argc, char** argv) {
     worst_ppv = std::max({worst_ppv, std::abs(ez), std::abs(ey)}), worst_l2 = std::max({worst_l2, lz, ly, lx});
     std::printf("  %8g %12.4g %12.4g %+9.2f %12.4g %+9.2f %9.2f %9.2f %9.2f\n", dist[r], pz, peak(sz), ez, py, ey, lz, ly, lx);
   }
+  write_csv(dir / "comparison.csv", cmp);
+  std::printf("  compared records (low-passed): %s\n", (dir / "comparison.csv").c_str());
   std::printf("  worst: PPV %.2f %% (target 2 %%), relative L2 %.2f %% (target 5 %%)\n", worst_ppv, worst_l2);
   std::printf("  ground step: wall %.1f s, peak %.0f MB (run.json in %s has the stepping time)\n", gr.seconds,
               gr.peak_memory_mb, (dir / "ground").c_str());
