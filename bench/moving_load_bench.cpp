@@ -58,8 +58,10 @@ double peak(const std::vector<double>& v) {
 int main(int argc, char** argv) {
   CLI::App app{"bench_moving_load: ground_response --road \"\" under the moving truck against the layered reference"};
   std::string out = "/tmp/roadvib_bench_moving_load", receivers = "4,8,12,16,20,24", layer = "none";
+  std::string damping = "band-limited";
   std::string soil = "1.5,130,260,1800,0.06;2.5,180,360,1850,0.06;inf,250,500,1900,0.06";
-  double fmax = 50, speed = 30, margin = -1, y_margin = -1, depth = -1;
+  double fmax = 50, speed = 30, margin = -1, y_margin = -1, depth = -1, size = 0;
+  reference::LayeredSettings ref_settings;
   app.add_option("--out", out, "work directory (overwritten)");
   app.add_option("--fmax-hz", fmax, "resolution target, Hz (50); the comparison low-pass is 0.8 f_max");
   app.add_option("--speed-kmh", speed, "truck speed, km/h (30)");
@@ -68,7 +70,12 @@ int main(int argc, char** argv) {
   app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness");
   app.add_option("--margin-m", margin, "the ground stage's x margin, m (default: the stage's)");
   app.add_option("--y-margin-m", y_margin, "the ground stage's y margin, m (default: the stage's)");
+  app.add_option("--damping-model", damping, "the ground stage's damping model: band-limited | kelvin-voigt");
+  app.add_option("--size-m", size, "the ground stage's element edge, m (0: from its resolution target)");
   app.add_option("--depth-m", depth, "the ground stage's box depth, m (default: the stage's)");
+  app.add_option("--ref-dk-per-m", ref_settings.dk_per_m, "reference: wavenumber step, 1/m (0: automatic)");
+  app.add_option("--ref-kmax-per-m", ref_settings.kmax_per_m, "reference: highest wavenumber, 1/m (0: automatic)");
+  app.add_option("--ref-period-s", ref_settings.period_s, "reference: period of the frequency sum, s (0: automatic)");
   CLI11_PARSE(app, argc, argv);
 
   const std::filesystem::path dir(out);
@@ -95,6 +102,7 @@ int main(int argc, char** argv) {
   if (margin >= 0) gc.margin = margin;
   if (y_margin >= 0) gc.y_margin = y_margin;
   if (depth >= 0) gc.depth = depth;
+  gc.size = size, gc.damping = damping;
   const auto gr = stage("ground_response", [&] { stages::run_ground_stage(gc); });
 
   // The ground stage's record: receivers.csv in the force file's time, output step gc.output_dt.
@@ -106,6 +114,7 @@ int main(int argc, char** argv) {
   reference::MovingLoadCase mc;
   mc.dt_s = dt, mc.samples = t.size();
   mc.fpass_hz = 0.9 * fmax, mc.fstop_hz = 1.2 * fmax;  // above the 0.8 f_max low-pass of the comparison
+  mc.settings = ref_settings;  // the convergence check of the reference: denser settings than its defaults
   for (const auto& w : forces.wheels) {
     reference::MovingPointLoad l;
     for (std::size_t k = 0; k < t.size(); ++k) {
