@@ -5,12 +5,17 @@
 #include <cstdio>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/interrupt.hpp"
 
 namespace roadvib {
 
 int guarded(const std::string& name, const std::function<int()>& body) {
+  install_interrupt_handlers();
   try {
     return body();
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+    return 128 + e.signal();
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s: error: %s\n", name.c_str(), e.what());
     return 2;

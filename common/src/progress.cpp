@@ -1,6 +1,8 @@
 // Progress: percentage, elapsed and estimated remaining time, rewritten in place with '\r'.
 #include "roadvib/common/progress.hpp"
 
+#include "roadvib/common/interrupt.hpp"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,6 +17,7 @@ double Progress::elapsed_s() const {
 }
 
 void Progress::update(double fraction) {
+  throw_if_interrupted();  // every long loop passes here, shown or not
   if (!enabled_ || done_) return;
   auto now = std::chrono::steady_clock::now();
   bool tty = ::isatty(2);

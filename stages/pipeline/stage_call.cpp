@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/interrupt.hpp"
 
 namespace roadvib::pipeline {
 
@@ -124,6 +125,10 @@ StageRun call_stage(const std::string& name, const std::filesystem::path& log, c
     bool input = false;
     try {
       std::rethrow_exception(failure);
+    } catch (const Interrupted&) {
+      std::printf(" interrupted\n");
+      std::fflush(stdout);
+      throw;  // an interrupt is not the stage's failure: the program stops as interrupted
     } catch (const InputError& e) {
       what = e.what(), input = true, r.exit_code = 2;
     } catch (const std::exception& e) {

@@ -16,3 +16,9 @@ if(bad_input_deps)
 endif()
 # A changed table rebuilds the program, and so re-discovers its tests.
 set_source_files_properties(test_bad_input_corpus.cpp PROPERTIES OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus.tsv)
+# Interrupts: SIGINT and SIGTERM stop a long run cleanly (exit code, message, nothing left behind).
+if(TARGET lamb)
+  roadvib_add_gtest(test_interrupt SOURCES test_interrupt.cpp LIBS roadvib_common LABELS common)
+  target_compile_definitions(test_interrupt PRIVATE "ROADVIB_EXE_lamb=\"$<TARGET_FILE:lamb>\"")
+  add_dependencies(test_interrupt lamb)
+endif()

@@ -3,10 +3,12 @@
 // oscillates by O((omega dt)^2)); (2) the absorbing faces: energy left inside after the direct waves have
 // left is below 5 % of what stays inside a fixed border; (3) a step above the stable limit is an
 // InputError naming --dt-s, and the power-iteration estimate of omega_max is below the Gershgorin bound
-// and close to it from below.
+// and close to it from below; (4) motion that is no longer finite stops the run with the time and the step.
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
+#include <string>
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/ground/ricker.hpp"
@@ -109,4 +111,22 @@ TEST(SemStepping, StableLimitIsEstimatedAndEnforced) {
   EXPECT_LT(run(0.97 * 2 / std::sqrt(l600), l600), 1e-3);
   // ... and 5 % above it (accepted only because the stepper is told a smaller omega_max) it blows up.
   EXPECT_GT(run(1.05 * 2 / std::sqrt(l600), l600 / 1.3), 1.0);
+}
+
+TEST(SemStepping, NonFiniteMotionStopsTheRunNamingTimeAndStep) {
+  const auto box = quarter_box(8, 2, Face::absorbing, 2);
+  ExplicitStepper s(box, 0.9 * stable_step_s(box, 1.05 * max_eigenvalue(box)));
+  // A finite run is not disturbed by the check.
+  for (std::size_t n = 0; n < 2 * ExplicitStepper::kFiniteCheckEvery; ++n) s.step({{origin_dof_z(box), 1.0}});
+  // A non-finite force (as an unstable step would make) is caught within kFiniteCheckEvery steps.
+  std::string message;
+  try {
+    for (std::size_t n = 0; n < ExplicitStepper::kFiniteCheckEvery; ++n)
+      s.step({{origin_dof_z(box), std::numeric_limits<double>::quiet_NaN()}});
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("non-finite"), std::string::npos) << message;
+  EXPECT_NE(message.find("--dt-s"), std::string::npos) << message;
+  EXPECT_NE(message.find("step 192"), std::string::npos) << message;
 }

@@ -279,6 +279,19 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
     for (std::size_t i = 0; i < n; ++i) r_[i] -= kb[i] * u_[i];
   }
   update(n);
+  if (++steps_ % kFiniteCheckEvery == 0) check_finite();
+}
+
+void ExplicitStepper::check_finite() const {
+  bool finite = true;
+  const std::size_t n = v_.size();
+#pragma omp parallel for schedule(static) reduction(&& : finite) if (n >= 100000)
+  for (std::size_t i = 0; i < n; ++i) finite = finite && std::isfinite(v_[i]);
+  if (!finite)
+    throw std::runtime_error(fmt::format(
+        "the ground motion became non-finite by t = {:.6g} s (step {}): the explicit step {:.4g} s is unstable for this "
+        "model (stable estimate {:.4g} s); give a smaller --dt-s",
+        t_, steps_, dt_, dt_stable_));
 }
 
 double ExplicitStepper::energy_j() const {

@@ -1,7 +1,7 @@
 // The skeleton every stage program shares: its schema's options on the command line, --case FILE (the
 // stage's TOML case), the run, and one exit-code convention: 0 done, 1 a failure during the run, 2 bad input
 // (an InputError: file and line or the option, and what was expected; a malformed command line too), 0 for
-// --help. Messages go to stderr as "PROGRAM: error: ...".
+// --help; 128 + the signal's number after SIGINT or SIGTERM (common/interrupt.hpp). Messages go to stderr as "PROGRAM: error: ...".
 #pragma once
 
 #include <functional>

@@ -10,7 +10,7 @@ namespace roadvib {
 class Progress {
  public:
   explicit Progress(std::string label, bool enabled = true);
-  /// fraction in [0, 1].
+  /// fraction in [0, 1]. Throws Interrupted (common/interrupt.hpp) once SIGINT or SIGTERM has arrived.
   void update(double fraction);
   /// Prints the final 100 % line and a newline.
   void finish();

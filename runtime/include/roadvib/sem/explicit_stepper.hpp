@@ -85,7 +85,10 @@ class ExplicitStepper {
   ExplicitStepper(const ElasticBox& box, double dt_s, const LocalTimeStepping& lts, double damping_tau_s = 0);
 
   /// One step with the external nodal forces of time t_n given as (dof, N) pairs (summed when repeated).
+  /// Every kFiniteCheckEvery steps the velocities are checked: std::runtime_error (naming the time, the step
+  /// and dt) once any is not finite, so that an unstable run stops instead of writing NaN.
   void step(const std::vector<std::pair<std::size_t, double>>& f_ext);
+  static constexpr std::size_t kFiniteCheckEvery = 64;
 
   double t() const { return t_; }                   ///< time of u()
   double dt() const { return dt_; }
@@ -103,6 +106,7 @@ class ExplicitStepper {
 
  private:
   void init_factors(double damping_tau_s);
+  void check_finite() const;
   void update(std::size_t n);  // v, u (and the low-passed velocity) from r_
   /// r (forces of the coarse step, dashpots aside) -> M a_n of the LTS scheme on the substep DOFs.
   void fine_substeps(const double* u, std::vector<double>& r);
@@ -111,6 +115,7 @@ class ExplicitStepper {
   const ElasticBox& box_;
   double dt_, dt_stable_, t_ = 0, lts_ratio_ = 0, lts_delta_ = 1, lts_alpha_ = 0, tau_ = 0, relax_ = 0;
   int p_ = 1;
+  std::size_t steps_ = 0;
   std::vector<double> u_, u_prev_, v_, v_prev_, r_, a_, b_;  // a_, b_: per-DOF update factors
   std::vector<double> vf_;  // band-limited damping: the low-passed velocity w_{n+1/2}
   // Local time stepping: fine DOFs (P), the DOFs the substeps touch (S), the elements touching a fine DOF.

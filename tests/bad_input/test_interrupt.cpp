@@ -1,0 +1,75 @@
+// Interrupts: a long `lamb` run sent SIGINT (then one sent SIGTERM) stops within a second, with exit code
+// 128 + the signal, the message naming the signal, and no output folder left behind.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  double seconds_after_signal = 0;
+  std::string stderr_text;
+  bool out_exists = true;
+};
+
+Outcome interrupt_lamb(int sig) {
+  const fs::path scratch = fs::temp_directory_path() / ("roadvib_interrupt_" + std::to_string(::getpid()) + "_" + std::to_string(sig));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  const fs::path out = scratch / "out", err = scratch / "stderr.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    // Minutes of stepping at this resolution: certainly still running when the signal comes.
+    ::execl(ROADVIB_EXE_lamb, "lamb", "--out", out.c_str(), "--duration-s", "20", "--size-m", "1.5", "--receivers-m", "8",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until it steps (its output folder exists while it runs), then signal.
+  for (int i = 0; i < 600 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto t0 = std::chrono::steady_clock::now();
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  Outcome o;
+  o.seconds_after_signal = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  o.stderr_text = ss.str();
+  o.out_exists = fs::exists(out);
+  fs::remove_all(scratch);
+  return o;
+}
+
+}  // namespace
+
+TEST(Interrupt, SigintStopsTheRunCleanly) {
+  const auto o = interrupt_lamb(SIGINT);
+  EXPECT_EQ(o.exit_code, 128 + SIGINT) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("interrupted by SIGINT"), std::string::npos) << o.stderr_text;
+  EXPECT_FALSE(o.out_exists);
+  EXPECT_LT(o.seconds_after_signal, 5.0);
+}
+
+TEST(Interrupt, SigtermStopsTheRunCleanly) {
+  const auto o = interrupt_lamb(SIGTERM);
+  EXPECT_EQ(o.exit_code, 128 + SIGTERM) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("interrupted by SIGTERM"), std::string::npos) << o.stderr_text;
+  EXPECT_FALSE(o.out_exists);
+}
