@@ -1,7 +1,12 @@
-// OutputDir: staged writes, atomic-ish commit by rename, clean-up on failure.
+// OutputDir: staged writes, atomic-ish commit by rename, clean-up on failure, removal of the staging folders of
+// dead runs.
 #include "roadvib/common/output_dir.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 #include <algorithm>
 #include <fstream>
@@ -10,6 +15,22 @@
 
 namespace roadvib {
 namespace fs = std::filesystem;
+
+namespace {
+/// Removes the staging folders (".partial-PID") that runs killed without a chance to clean up (SIGKILL, a
+/// crash, a power cut) left in dir: those whose process no longer exists.
+void remove_stale_staging(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(".partial-", 0) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + 9, &end, 10);
+    if (pid <= 0 || *end != '\0') continue;
+    if (::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
+  }
+}
+}  // namespace
 
 OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
@@ -20,6 +41,7 @@ OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
   } else if (!fs::is_directory(dir_, ec)) {
     throw InputError("--out", "'" + dir_.string() + "' exists and is not a directory");
   }
+  remove_stale_staging(dir_);
   staging_ = dir_ / (".partial-" + std::to_string(::getpid()));
   fs::create_directories(staging_, ec);
   if (ec) throw InputError("--out", "cannot write into output directory '" + dir_.string() + "': " + ec.message());

@@ -1,5 +1,6 @@
 // Interrupts: a long `lamb` run sent SIGINT (then one sent SIGTERM) stops within a second, with exit code
-// 128 + the signal, the message naming the signal, and no output folder left behind.
+// 128 + the signal, the message naming the signal, and no output folder left behind; the staging folders that
+// dead runs left are removed by the next run into the same folder.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -12,6 +13,8 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+
+#include "roadvib/common/output_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -72,4 +75,24 @@ TEST(Interrupt, SigtermStopsTheRunCleanly) {
   EXPECT_EQ(o.exit_code, 128 + SIGTERM) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("interrupted by SIGTERM"), std::string::npos) << o.stderr_text;
   EXPECT_FALSE(o.out_exists);
+}
+
+TEST(Interrupt, StagingFoldersOfDeadRunsAreRemovedLiveOnesKept) {
+  const fs::path dir = fs::temp_directory_path() / ("roadvib_stale_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const pid_t child = ::fork();  // a process that is gone once waited for: its PID names a dead run
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const fs::path dead = dir / (".partial-" + std::to_string(child)), alive = dir / ".partial-1";  // PID 1 lives
+  fs::create_directories(dead / "sub");
+  fs::create_directories(alive);
+  std::ofstream(dir / "receivers.csv") << "t_s\n0\n";
+  {
+    roadvib::OutputDir out(dir);
+  }
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(dir / "receivers.csv"));  // a finished run's files are not touched
+  fs::remove_all(dir);
 }

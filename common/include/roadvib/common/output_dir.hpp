@@ -11,7 +11,8 @@ namespace roadvib {
 
 class OutputDir {
  public:
-  /// Creates (or reuses) dir and a staging folder in it. Throws InputError("--out", ...) if the
+  /// Creates (or reuses) dir and a staging folder in it (first removing the staging folders of runs whose
+  /// process no longer exists). Throws InputError("--out", ...) if the
   /// directory cannot be created or written.
   explicit OutputDir(std::filesystem::path dir);
   ~OutputDir();
