@@ -1,4 +1,5 @@
-// Interrupts: a long `lamb` run sent SIGINT (then one sent SIGTERM) stops within a second, with exit code
+// Interrupts: a long `lamb` run sent SIGINT (then one sent SIGTERM), and `validation` sent SIGTERM in its
+// ground stage, stop within a second, with exit code
 // 128 + the signal, the message naming the signal, and no output folder left behind; the staging folders that
 // dead runs left are removed by the next run into the same folder.
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -27,23 +29,28 @@ struct Outcome {
   bool out_exists = true;
 };
 
-Outcome interrupt_lamb(int sig) {
+/// Starts `exe` with `args` (--out is appended), waits until its output folder exists and `delay_ms` more,
+/// sends `sig` and waits for it.
+Outcome interrupt_program(const char* exe, std::vector<std::string> args, int sig, int delay_ms) {
   const fs::path scratch = fs::temp_directory_path() / ("roadvib_interrupt_" + std::to_string(::getpid()) + "_" + std::to_string(sig));
   fs::remove_all(scratch);
   fs::create_directories(scratch);
   const fs::path out = scratch / "out", err = scratch / "stderr.txt";
+  args.insert(args.begin(), exe);
+  args.push_back("--out"), args.push_back(out.string());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fd, 2);
-    // Minutes of stepping at this resolution: certainly still running when the signal comes.
-    ::execl(ROADVIB_EXE_lamb, "lamb", "--out", out.c_str(), "--duration-s", "20", "--size-m", "1.5", "--receivers-m", "8",
-            static_cast<char*>(nullptr));
+    ::dup2(fd, 1);
+    ::execv(exe, argv.data());
     ::_exit(127);
   }
-  // Wait until it steps (its output folder exists while it runs), then signal.
   for (int i = 0; i < 600 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   const auto t0 = std::chrono::steady_clock::now();
   ::kill(pid, sig);
   int status = 0;
@@ -58,6 +65,11 @@ Outcome interrupt_lamb(int sig) {
   o.out_exists = fs::exists(out);
   fs::remove_all(scratch);
   return o;
+}
+
+/// A long lamb run (minutes of stepping at this resolution: certainly still running when the signal comes).
+Outcome interrupt_lamb(int sig) {
+  return interrupt_program(ROADVIB_EXE_lamb, {"--duration-s", "20", "--size-m", "1.5", "--receivers-m", "8"}, sig, 1500);
 }
 
 }  // namespace
@@ -96,3 +108,13 @@ TEST(Interrupt, StagingFoldersOfDeadRunsAreRemovedLiveOnesKept) {
   EXPECT_TRUE(fs::exists(dir / "receivers.csv"));  // a finished run's files are not touched
   fs::remove_all(dir);
 }
+
+#ifdef ROADVIB_EXE_validation
+TEST(Interrupt, ValidationStoppedInItsGroundStageLeavesNoProcessAndNoFolder) {
+  // The vehicle stage takes under a second; three seconds in, the ground stage is stepping.
+  const auto o = interrupt_program(ROADVIB_EXE_validation, {}, SIGTERM, 3000);
+  EXPECT_EQ(o.exit_code, 128 + SIGTERM) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("ground_response ... interrupted"), std::string::npos) << o.stderr_text;
+  EXPECT_FALSE(o.out_exists);  // the run's own folder, created by it, goes with it
+}
+#endif
