@@ -17,6 +17,7 @@
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/resolution.hpp"
+#include "roadvib/sem/box_memory.hpp"
 #include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/contact_forces.hpp"
 #include "roadvib/sem/ground_run.hpp"
@@ -294,6 +295,12 @@ void run_ground_stage(const GroundCase& c) {
     } else {
       std::printf("  damping model: Kelvin-Voigt (the paper's beta K at every frequency)\n");
     }
+    // Memory before the stepper allocates: refused, with the figures, when it would not fit.
+    const auto memory = sem::estimate_box_memory(model.box.grid().n_nodes(),
+                                                 static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size(),
+                                                 gc.steps.damping_tau_s > 0, !gc.steps.fine_element.empty());
+    std::printf("%s\n", sem::format_memory_estimate(memory).c_str());
+    sem::require_memory(memory, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");
     for (const auto& w : warnings) std::printf("warning: %s\n", w.c_str());
     gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
     std::fflush(stdout);

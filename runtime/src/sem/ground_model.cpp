@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/sem/box_memory.hpp"
 
 namespace roadvib::sem {
 
@@ -87,6 +88,9 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
     }
   }
   g.z_m = z;
+  // The model and the stepper's state, before the model is allocated (box_memory.hpp).
+  require_memory(estimate_box_memory(g.n_nodes(), 0, 0, false, false), "--fmax-hz",
+                 "a lower --fmax-hz, fewer --points-per-wavelength, a larger --size-m or smaller margins");
   // The x, y faces and the bottom absorb (default faces).
 
   std::vector<fem::Material> regions;

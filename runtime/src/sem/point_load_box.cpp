@@ -12,6 +12,7 @@
 #include "roadvib/common/progress.hpp"
 #include "roadvib/common/resources.hpp"
 #include "roadvib/ground/ricker.hpp"
+#include "roadvib/sem/box_memory.hpp"
 #include "roadvib/sem/box_receivers.hpp"
 #include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/box_snapshots.hpp"
@@ -75,6 +76,10 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   double depth = 0;
   for (std::size_t i = 0; i + 1 < c.layers.size(); ++i) breaks.push_back(-(depth += c.layers[i].thickness_m));
   g.z_m = partition(-c.depth_m, 0.0, c.size_m, breaks, al, 0.0, ag);
+  // The model and the stepper's state before anything of the size of the model is allocated (the records
+  // join the estimate once the step is known, below).
+  require_memory(estimate_box_memory(g.n_nodes(), 0, 0, false, false), "--size-m",
+                 "a larger --size-m (or fewer --points-per-wavelength), a smaller --extent-m or a lower --fmax-hz");
   if (c.quarter) g.faces[x_min] = g.faces[y_min] = Face::symmetry;
   std::vector<fem::Material> regions;
   for (const auto& l : c.layers) regions.push_back(l.material);
@@ -96,6 +101,11 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   const double lambda_max = max_eigenvalue(box);
   const double dt_stable = stable_step_s(box, 1.05 * lambda_max);
   const double dt = c.dt_s > 0 ? c.dt_s : 0.9 * dt_stable;
+  // Memory before the stepper allocates: refused, with the figures, when it would not fit.
+  res.memory_estimate = estimate_box_memory(g.n_nodes(), static_cast<std::size_t>(std::ceil(c.duration_s / std::max(dt, 1e-12))) + 1,
+                                            c.receiver_distances_m.size(), false, false);
+  require_memory(res.memory_estimate, "--size-m",
+                 "a larger --size-m (or fewer --points-per-wavelength), a smaller --extent-m or a lower --fmax-hz");
   ExplicitStepper stepper(box, dt, lambda_max);  // InputError("--dt-s") above the limit
   res.dt_s = dt, res.stable_dt_s = stepper.stable_dt();
   res.resolution = box_resolution(box, c.fmax_hz, c.f0_hz, dt);
@@ -125,6 +135,7 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
                      c.quarter ? " (one quarter, symmetry planes x = 0 and y = 0)" : "", c.size_m, L, c.depth_m,
                      c.absorbing_layer_m, c.absorbing_layer_m > 0 ? c.absorbing_growth : 1.0, dt,
                      stepper.stable_dt(), n_steps);
+  log << format_memory_estimate(res.memory_estimate) << "\n";
   for (const auto& w : res.warnings) log << "warning: " << w << "\n";
   res.setup_s = setup.seconds();
   const Stopwatch stepping;

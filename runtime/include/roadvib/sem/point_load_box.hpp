@@ -12,6 +12,7 @@
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/ground/layer.hpp"
 #include "roadvib/ground/resolution.hpp"
+#include "roadvib/sem/box_memory.hpp"
 #include "roadvib/sem/box_receivers.hpp"
 
 namespace roadvib::sem {
@@ -55,6 +56,7 @@ struct PointLoadBoxResult {
   std::size_t n_elements = 0, n_nodes = 0, n_dofs = 0, n_steps = 0;
   double dt_s = 0, stable_dt_s = 0, setup_s = 0, stepping_s = 0;
   double peak_rss_mb = 0;
+  BoxMemoryEstimate memory_estimate;   ///< made before the stepper allocates (box_memory.hpp)
   ground::ResolutionReport resolution;
   std::vector<std::string> warnings;    ///< those of the resolution report
 };
