@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ground_stage.hpp"
-#include "stage_call.hpp"
+#include "bench_stages.hpp"
 #include "vehicle_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -34,20 +34,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-lts", no_lts, "no local time stepping: the whole model at the asphalt's explicit step");
   CLI11_PARSE(app, argc, argv);
 
-  const std::filesystem::path dir(out);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const auto log = dir / "bench.log";
-  auto stage = [&](const std::string& name, const std::function<void()>& body) {
-    std::printf("running %s (log %s)\n", name.c_str(), log.c_str());
-    std::fflush(stdout);
-    try {
-      return pipeline::call_stage(name, log, "  " + name, body);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      std::exit(1);
-    }
-  };
+  const bench::BenchStages work(out);
+  const auto& dir = work.dir();
+  auto stage = [&](const std::string& name, const std::function<void()>& body) { return work.run(name, body); };
   stages::VehicleStageCase vc;
   vc.vehicle.speed_kmh = speed, vc.out = (dir / "vehicle").string();
   const auto veh = stage("truck_over_bump", [&] { stages::run_vehicle_stage(vc); });

@@ -31,7 +31,7 @@
 #include "roadvib/reference/lamb.hpp"
 #include "roadvib/reference/layered.hpp"
 #include "roadvib/sem/contact_forces.hpp"
-#include "stage_call.hpp"
+#include "bench_stages.hpp"
 #include "vehicle_stage.hpp"
 
 namespace {
@@ -78,20 +78,9 @@ int main(int argc, char** argv) {
   app.add_option("--ref-period-s", ref_settings.period_s, "reference: period of the frequency sum, s (0: automatic)");
   CLI11_PARSE(app, argc, argv);
 
-  const std::filesystem::path dir(out);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const auto log = dir / "bench.log";
-  auto stage = [&](const std::string& name, const std::function<void()>& body) {
-    std::printf("running %s (log %s)\n", name.c_str(), log.c_str());
-    std::fflush(stdout);
-    try {
-      return pipeline::call_stage(name, log, "  " + name, body);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      std::exit(1);
-    }
-  };
+  const bench::BenchStages work(out);
+  const auto& dir = work.dir();
+  auto stage = [&](const std::string& name, const std::function<void()>& body) { return work.run(name, body); };
   stages::VehicleStageCase vc;
   vc.vehicle.speed_kmh = speed, vc.vehicle.tyre = "point", vc.out = (dir / "vehicle").string();
   stage("truck_over_bump", [&] { stages::run_vehicle_stage(vc); });

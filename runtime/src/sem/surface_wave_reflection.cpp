@@ -39,13 +39,7 @@ SlabRecord run_slab(const SurfaceWaveReflectionCase& c, double x_in, double z_in
   for (const auto& l : c.layers) regions.push_back(l.material);
   std::vector<std::uint16_t> region(g.n_elements());
   for (std::size_t ez = 0; ez < g.nez(); ++ez) {
-    const double zc = 0.5 * (g.z_m[ez] + g.z_m[ez + 1]);
-    std::uint16_t r = 0;
-    double t = 0;
-    for (std::size_t i = 0; i + 1 < c.layers.size(); ++i, ++r) {
-      if (zc > t - c.layers[i].thickness_m) break;
-      t -= c.layers[i].thickness_m;
-    }
+    const auto r = static_cast<std::uint16_t>(ground::layer_at(c.layers, 0.5 * (g.z_m[ez] + g.z_m[ez + 1])));
     for (std::size_t ex = 0; ex < g.nex(); ++ex) region[g.element(ex, 0, ez)] = r;
   }
   ElasticBox box(g, regions, region);

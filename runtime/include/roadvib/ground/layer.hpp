@@ -3,6 +3,9 @@
 // parsers give it infinity).
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include "roadvib/fem/material.hpp"
 
 namespace roadvib::ground {
@@ -11,5 +14,16 @@ struct Layer {
   double thickness_m = 0;  ///< ignored for the half-space (the last soil layer)
   fem::Material material;  ///< its name is the region's name
 };
+
+/// Index of the layer (top first, the last the half-space) that holds depth z (z <= 0, the surface at 0).
+inline std::size_t layer_at(const std::vector<Layer>& layers, double z_m) {
+  double top = 0;
+  std::size_t i = 0;
+  for (; i + 1 < layers.size(); ++i) {
+    if (z_m > top - layers[i].thickness_m) break;
+    top -= layers[i].thickness_m;
+  }
+  return i;
+}
 
 }  // namespace roadvib::ground
