@@ -4,9 +4,12 @@
 // DOFs, nonzeros of the factor (implicit), peak memory, time per step, total wall time (mesh/setup included)
 // and the worst relative L2 error of vz and vr at 8, 16, 24 m over 0-0.35 s: the figure quoted for SPECFEM3D
 // (order-4 hexahedra, explicit, 2 MPI ranks on the 2 cores): ~8 % in 6 s (4 m), 1.7 % in 33 s (2.67 m),
-// 0.9 % in 99 s (2 m).
+// 0.9 % in 99 s (2 m). Then the validation case's layered soil, elastic and damped, at lamb's defaults (the
+// absorbing layer included) against the layered reference at 4-24 m over 0-0.4 s.
 //
 //   ./build/default/bench/bench_lamb                 # the default list, each run in its own process
+//   ./build/default/bench/bench_lamb layered:0       # the validation case's layered soil, elastic (layered-damped:0:
+//                                                    #   beta = 6.366e-4 s), lamb's defaults, against the layered reference
 //   ./build/default/bench/bench_lamb sem:2.667       # one run: sem:H (one quarter) | sem-full:H (whole box) |
 //                                                    #   tet10-implicit:H | tet10-explicit:H |
 //                                                    #          tet4-implicit:H | tet4-explicit:H  (H: element edge, m)
@@ -14,6 +17,8 @@
 //                                                    #   consistent mass with conjugate gradients, the default;
 //                                                    #   ~5x the cost per simulated second of the HRZ run)
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <fmt/format.h>
 #include <sstream>
@@ -42,6 +47,37 @@ int run_one(const std::string& spec) {
   std::vector<std::vector<double>> vz, vr;
   double t0 = 0, dt = 0, per_step = 0, rss = 0;
   long dofs = 0, factor_nnz = 0;
+  if (method == "layered" || method == "layered-damped") {
+    // The validation case's layered soil (elastic, or beta = 6.366e-4 s in every layer), Ricker 15 Hz with
+    // t0 = 0.08 s, 0.4 s, receivers 4-24 m, lamb's defaults (the absorbing layer included); h = 0: the default
+    // size. Errors against the layered reference over 0-0.4 s.
+    const double beta = method == "layered-damped" ? 6.366e-4 : 0.0;
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::vector<reference::SoilLayer> stack{{1.5, 130, 260, 1800, beta}, {2.5, 180, 360, 1850, beta}, {inf, 250, 500, 1900, beta}};
+    sem::PointLoadBoxCase c;
+    reference::LayeredHalfSpace ref;
+    for (const auto& l : stack) {
+      c.layers.push_back({l.thickness_m, fem::Material::from_speeds("layer", l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta, "layer")});
+      ref.layers.push_back({std::isfinite(l.thickness_m) ? l.thickness_m : 0.0, l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta});
+    }
+    c.receiver_distances_m = {4, 8, 12, 16, 20, 24};
+    c.t0_s = 0.08, c.duration_s = 0.4, c.size_m = h, c.progress = false;
+    const auto r = sem::run_point_load_box(c, log);
+    std::vector<std::vector<double>> lz, lr;
+    for (std::size_t k = 0; k < c.receiver_distances_m.size(); ++k) lz.push_back(r.recorder.series(k, 5)), lr.push_back(r.recorder.series(k, 4));
+    std::vector<lamb::ReceiverTrace> traces;
+    for (std::size_t k = 0; k < c.receiver_distances_m.size(); ++k)
+      traces.push_back({fmt::format("r{:g}m", c.receiver_distances_m[k]), c.receiver_distances_m[k], &lz[k], &lr[k]});
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    std::ostringstream elog;
+    const auto err = lamb::layered_errors(ref, 15, 0.08, 1000, r.recorder.t_s(), traces, elog);
+    std::printf("%-16s h %6.3f m  DOF %9zu  peak %7.0f MB  dt %.3g s  %8.2f ms/step  stepping %7.1f s  total %7.1f s  "
+                "worst error %6.2f %% (0-0.4 s) over 4-24 m, absorbing layer %.1f m\n",
+                method.c_str(), r.input.size_m, r.n_dofs, r.peak_rss_mb, r.dt_s, 1e3 * r.stepping_s / double(r.n_steps),
+                r.stepping_s, wall, 100 * err.worst_record, r.input.absorbing_layer_m);
+    std::fflush(stdout);
+    return 0;
+  }
   if (method == "sem" || method == "sem-full") {
     sem::PointLoadBoxCase c;
     c.layers = {{0, soil}};
@@ -102,7 +138,8 @@ int main(int argc, char** argv) {
               "0-0.35 s\nSPECFEM3D on this machine: ~8 %% in 6 s (4 m), 1.7 %% in 33 s (2.67 m), 0.9 %% in 99 s (2 m)\n");
   std::fflush(stdout);
   const std::vector<std::string> runs{"sem:4",           "sem:3.2",          "sem:2.667",       "sem:2",
-                                      "sem-full:2.667",  "tet10-implicit:2", "tet10-explicit:2", "tet4-explicit:1"};
+                                      "sem-full:2.667",  "tet10-implicit:2", "tet10-explicit:2", "tet4-explicit:1",
+                                      "layered:0",       "layered-damped:0"};
   int rc = 0;
   for (const auto& r : runs) rc |= std::system((std::string(argv[0]) + " " + r).c_str());
   return rc;
