@@ -3,7 +3,7 @@
 // key, negative mass or stiffness, v <= 0, zero-length obstacle, profile with x not increasing; a track
 // width for a 3D model, a road that differs between a planar model's wheels, a profile for a track that does
 // not exist, a model without tyres): each an error naming the item, a non-zero exit, and no output directory
-// left behind.
+// left behind; implausible results (a wheel leaving the road, forces far beyond the static load) warned.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 #include "registry.hpp"
@@ -173,4 +174,23 @@ TEST(TruckOverBumpCli, ListModelsDescribesEveryModelOfTheRegistry) {
       EXPECT_NE(line.find("tyres: 0 (no wheel"), std::string::npos) << line;
     }
   }
+}
+
+TEST(TruckOverBumpCli, ImplausibleResultsAreWarnedOnScreenAndInTheSummary) {
+  // A 0.2 m plateau at 60 km/h: the axles leave the road and land with several times their static load.
+  fs::path out = scratch("implausible");
+  CliRun r = run("--height-m 0.2 --speed-kmh 60 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: axle 1 (wheels 1, 2) leaves the road"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("times its static load"), std::string::npos) << r.output;
+  std::ifstream in(out / "vehicle_summary.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("leaves the road"), std::string::npos);
+  EXPECT_NE(json.find("times its static load"), std::string::npos);
+  // The paper's case (54 mm at 30 km/h) stays within 1.5 times the static load at every wheel.
+  fs::path base = scratch("plausible");
+  CliRun b = run("--out " + base.string());
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_EQ(b.output.find("times its static load"), std::string::npos) << b.output;
+  fs::remove_all(out), fs::remove_all(base);
 }

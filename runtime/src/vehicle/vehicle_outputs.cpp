@@ -92,7 +92,7 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   j["modes"] = modes;
   j["representative_data"] = !r.prepared.representative.empty();
   j["representative_parameters"] = r.prepared.representative;
-  j["warnings"] = r.prepared.warnings;
+  j["warnings"] = vehicle_warnings(r);
   j["steps"] = r.result.steps;
   j["newton_iterations"] = r.result.newton_iterations;
   j["jacobian_evaluations"] = r.result.jacobians;
@@ -167,8 +167,29 @@ std::string vehicle_summary_text(const VehicleReport& r) {
       s += (i ? ", " : "") + r.prepared.representative[i];
     s += "\n";
   }
-  for (const auto& w : r.prepared.warnings) s += "warning: " + w + "\n";
+  for (const auto& w : vehicle_warnings(r)) s += "warning: " + w + "\n";
   return s;
+}
+
+std::vector<std::string> vehicle_warnings(const VehicleReport& r) {
+  std::vector<std::string> w = r.prepared.warnings;
+  for (const auto& l : r.result.lift_offs) {
+    std::string wheels;
+    for (int k : l.wheels) wheels += fmt::format("{}{}", wheels.empty() ? "" : ", ", k);
+    w.push_back(fmt::format("axle {} (wheel{} {}) leaves the road from {:.4f} s to {:.4f} s: the contact force is zero there "
+                            "(a tyre cannot pull the road) and the landing dominates the dynamic force; check the "
+                            "obstacle's height and the speed",
+                            l.axle, l.wheels.size() > 1 ? "s" : "", wheels, l.t_begin_s, l.t_end_s));
+  }
+  for (std::size_t k = 0; k < r.result.static_wheel_N.size() && k < r.result.peak_dynamic_wheel_N.size(); ++k) {
+    const double st = r.result.static_wheel_N[k], dyn = r.result.peak_dynamic_wheel_N[k];
+    if (st > 0 && dyn > kImplausibleDynamicFactor * st)
+      w.push_back(fmt::format("wheel {}: the dynamic force reaches {:.1f} kN, {:.1f} times its static load of {:.1f} kN: far "
+                              "beyond the tyre and suspension models' range (linear springs and dampers); check the "
+                              "obstacle's height and the speed",
+                              k + 1, dyn / 1e3, dyn / st, st / 1e3));
+  }
+  return w;
 }
 
 }  // namespace roadvib::vehicle
