@@ -28,6 +28,7 @@
 #include "roadvib/common/csv.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/post/butterworth.hpp"
+#include "roadvib/post/peak.hpp"
 #include "roadvib/reference/lamb.hpp"
 #include "roadvib/reference/layered.hpp"
 #include "roadvib/sem/contact_forces.hpp"
@@ -47,11 +48,8 @@ double at(const std::vector<double>& t, const std::vector<double>& y, double x) 
   return y[i] + f * (y[i + 1] - y[i]);
 }
 
-double peak(const std::vector<double>& v) {
-  double p = 0;
-  for (double x : v) p = std::max(p, std::abs(x));
-  return p;
-}
+/// PPV of a record (post::peak_abs; the time of the peak is not needed here).
+double peak(const std::vector<double>& v) { return post::peak_abs(v, 0, 1).value; }
 
 }  // namespace
 

@@ -23,6 +23,20 @@ struct ElementNodes {
   }
 };
 
+/// Calls fn(ex, ey, ez, e, hx, hy, hz) for every element of the box that is not void (e its index, h its
+/// edge lengths), in the grid's element order.
+template <class Fn>
+void for_each_solid_element(const ElasticBox& box, Fn&& fn) {
+  const BoxGrid& g = box.grid();
+  for (std::size_t ez = 0; ez < g.nez(); ++ez)
+    for (std::size_t ey = 0; ey < g.ney(); ++ey)
+      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
+        const std::size_t e = g.element(ex, ey, ez);
+        if (box.is_void(e)) continue;
+        fn(ex, ey, ez, e, g.x_m[ex + 1] - g.x_m[ex], g.y_m[ey + 1] - g.y_m[ey], g.z_m[ez + 1] - g.z_m[ez]);
+      }
+}
+
 /// The element force loop of one order: material tables and the kernel, and the work on one element.
 template <int N>
 struct ForceLoop {
@@ -154,42 +168,38 @@ ElasticBox::ElasticBox(BoxGrid grid, std::vector<fem::Material> regions, std::ve
   dashpot_.assign(n_dofs(), 0);
   spring_.assign(n_dofs(), 0);
   fixed_.assign(n_dofs(), 0);
-  for (std::size_t ez = 0; ez < g.nez(); ++ez)
-    for (std::size_t ey = 0; ey < g.ney(); ++ey)
-      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
-        const std::size_t e = g.element(ex, ey, ez);
-        if (is_void(e)) continue;
-        const double hx = g.x_m[ex + 1] - g.x_m[ex], hy = g.y_m[ey + 1] - g.y_m[ey], hz = g.z_m[ez + 1] - g.z_m[ez];
-        const ElementNodes nodes{g, ex, ey, ez};
-        for (int c = 0; c <= n; ++c) {
-          const auto& m = regions_[level_region(e, c)];
-          for (int b = 0; b <= n; ++b)
-            for (int a = 0; a <= n; ++a) mass_[nodes(a, b, c)] += m.rho_kg_m3 * w[a] * w[b] * w[c] * hx * hy * hz / 8;
+  for_each_solid_element(*this, [&](std::size_t ex, std::size_t ey, std::size_t ez, std::size_t e, double hx, double hy,
+                                    double hz) {
+    const ElementNodes nodes{g, ex, ey, ez};
+    for (int c = 0; c <= n; ++c) {
+      const auto& m = regions_[level_region(e, c)];
+      for (int b = 0; b <= n; ++b)
+        for (int a = 0; a <= n; ++a) mass_[nodes(a, b, c)] += m.rho_kg_m3 * w[a] * w[b] * w[c] * hx * hy * hz / 8;
+    }
+    // Dashpots on absorbing faces: traction -rho Cp v_n normal, -rho Cs v_t tangential (Lysmer and
+    // Kuhlemeyer 1969), integrated with the face's GLL weights (diagonal), with the material of each
+    // node's GLL level.
+    auto face = [&](int axis, bool low_side, double h1, double h2) {
+      for (int q = 0; q <= n; ++q)
+        for (int p = 0; p <= n; ++p) {
+          const int fixed_index = low_side ? 0 : n;
+          std::size_t node = 0;
+          int level = q;
+          if (axis == 0) node = nodes(fixed_index, p, q);
+          if (axis == 1) node = nodes(p, fixed_index, q);
+          if (axis == 2) node = nodes(p, q, fixed_index), level = fixed_index;
+          const auto& m = regions_[level_region(e, level)];
+          const double zp = m.rho_kg_m3 * m.cp_m_s(), zs = m.rho_kg_m3 * m.cs_m_s();
+          const double area = w[p] * w[q] * h1 * h2 / 4;
+          for (int c = 0; c < 3; ++c) dashpot_[dof(node, c)] += area * (c == axis ? zp : zs);
         }
-        // Dashpots on absorbing faces: traction -rho Cp v_n normal, -rho Cs v_t tangential (Lysmer and
-        // Kuhlemeyer 1969), integrated with the face's GLL weights (diagonal), with the material of each
-        // node's GLL level.
-        auto face = [&](int axis, bool low_side, double h1, double h2) {
-          for (int q = 0; q <= n; ++q)
-            for (int p = 0; p <= n; ++p) {
-              const int fixed_index = low_side ? 0 : n;
-              std::size_t node = 0;
-              int level = q;
-              if (axis == 0) node = nodes(fixed_index, p, q);
-              if (axis == 1) node = nodes(p, fixed_index, q);
-              if (axis == 2) node = nodes(p, q, fixed_index), level = fixed_index;
-              const auto& m = regions_[level_region(e, level)];
-              const double zp = m.rho_kg_m3 * m.cp_m_s(), zs = m.rho_kg_m3 * m.cs_m_s();
-              const double area = w[p] * w[q] * h1 * h2 / 4;
-              for (int c = 0; c < 3; ++c) dashpot_[dof(node, c)] += area * (c == axis ? zp : zs);
-            }
-        };
-        if (ex == 0 && g.faces[x_min] == Face::absorbing) face(0, true, hy, hz);
-        if (ex + 1 == g.nex() && g.faces[x_max] == Face::absorbing) face(0, false, hy, hz);
-        if (ey == 0 && g.faces[y_min] == Face::absorbing) face(1, true, hx, hz);
-        if (ey + 1 == g.ney() && g.faces[y_max] == Face::absorbing) face(1, false, hx, hz);
-        if (ez == 0 && g.faces[z_min] == Face::absorbing) face(2, true, hx, hy);
-      }
+    };
+    if (ex == 0 && g.faces[x_min] == Face::absorbing) face(0, true, hy, hz);
+    if (ex + 1 == g.nex() && g.faces[x_max] == Face::absorbing) face(0, false, hy, hz);
+    if (ey == 0 && g.faces[y_min] == Face::absorbing) face(1, true, hx, hz);
+    if (ey + 1 == g.ney() && g.faces[y_max] == Face::absorbing) face(1, false, hx, hz);
+    if (ez == 0 && g.faces[z_min] == Face::absorbing) face(2, true, hx, hy);
+  });
   // Nodes that belong to void elements only carry no mass: held fixed (they are not part of the model).
   for (std::size_t nd = 0; nd < g.n_nodes(); ++nd)
     if (mass_[nd] == 0)
@@ -219,33 +229,29 @@ void ElasticBox::set_boundary_springs(const std::array<double, 3>& src, double a
   const auto& w = gll_.w;
   const auto xs = node_coordinates(g.x_m, gll_), ys = node_coordinates(g.y_m, gll_), zs = node_coordinates(g.z_m, gll_);
   spring_.assign(n_dofs(), 0);
-  for (std::size_t ez = 0; ez < g.nez(); ++ez)
-    for (std::size_t ey = 0; ey < g.ney(); ++ey)
-      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
-        const std::size_t e = g.element(ex, ey, ez);
-        if (is_void(e)) continue;
-        const double hx = g.x_m[ex + 1] - g.x_m[ex], hy = g.y_m[ey + 1] - g.y_m[ey], hz = g.z_m[ez + 1] - g.z_m[ez];
-        auto face = [&](int axis, bool low_side, double h1, double h2) {
-          const int fi = low_side ? 0 : n;
-          for (int q = 0; q <= n; ++q)
-            for (int p = 0; p <= n; ++p) {
-              std::size_t ix = ex * std::size_t(n), iy = ey * std::size_t(n), iz = ez * std::size_t(n);
-              int a = p, b = q, c = fi;
-              if (axis == 0) a = fi, b = p, c = q;
-              if (axis == 1) a = p, b = fi, c = q;
-              ix += std::size_t(a), iy += std::size_t(b), iz += std::size_t(c);
-              const double R = std::hypot(xs[ix] - src[0], ys[iy] - src[1], zs[iz] - src[2]);
-              const double G = regions_[level_region(e, c)].mu_Pa();
-              const double area = w[p] * w[q] * h1 * h2 / 4;
-              for (int k = 0; k < 3; ++k) spring_[dof(g.node(ix, iy, iz), k)] += area * (k == axis ? alpha_n : alpha_t) * G / R;
-            }
-        };
-        if (ex == 0 && g.faces[x_min] == Face::absorbing) face(0, true, hy, hz);
-        if (ex + 1 == g.nex() && g.faces[x_max] == Face::absorbing) face(0, false, hy, hz);
-        if (ey == 0 && g.faces[y_min] == Face::absorbing) face(1, true, hx, hz);
-        if (ey + 1 == g.ney() && g.faces[y_max] == Face::absorbing) face(1, false, hx, hz);
-        if (ez == 0 && g.faces[z_min] == Face::absorbing) face(2, true, hx, hy);
-      }
+  for_each_solid_element(*this, [&](std::size_t ex, std::size_t ey, std::size_t ez, std::size_t e, double hx, double hy,
+                                    double hz) {
+    auto face = [&](int axis, bool low_side, double h1, double h2) {
+      const int fi = low_side ? 0 : n;
+      for (int q = 0; q <= n; ++q)
+        for (int p = 0; p <= n; ++p) {
+          std::size_t ix = ex * std::size_t(n), iy = ey * std::size_t(n), iz = ez * std::size_t(n);
+          int a = p, b = q, c = fi;
+          if (axis == 0) a = fi, b = p, c = q;
+          if (axis == 1) a = p, b = fi, c = q;
+          ix += std::size_t(a), iy += std::size_t(b), iz += std::size_t(c);
+          const double R = std::hypot(xs[ix] - src[0], ys[iy] - src[1], zs[iz] - src[2]);
+          const double G = regions_[level_region(e, c)].mu_Pa();
+          const double area = w[p] * w[q] * h1 * h2 / 4;
+          for (int k = 0; k < 3; ++k) spring_[dof(g.node(ix, iy, iz), k)] += area * (k == axis ? alpha_n : alpha_t) * G / R;
+        }
+    };
+    if (ex == 0 && g.faces[x_min] == Face::absorbing) face(0, true, hy, hz);
+    if (ex + 1 == g.nex() && g.faces[x_max] == Face::absorbing) face(0, false, hy, hz);
+    if (ey == 0 && g.faces[y_min] == Face::absorbing) face(1, true, hx, hz);
+    if (ey + 1 == g.ney() && g.faces[y_max] == Face::absorbing) face(1, false, hx, hz);
+    if (ez == 0 && g.faces[z_min] == Face::absorbing) face(2, true, hx, hy);
+  });
 }
 
 double AbsorbingLayer::alpha_max_per_s(double cs) const {
@@ -301,29 +307,25 @@ void ElasticBox::add_absorbing_layer(const AbsorbingLayer& layer) {
   for (std::size_t i = 0; i < zs.size(); ++i) dz[i] = depth(2, zs[i]);
   const int n = g.order;
   const auto& w = gll_.w;
-  for (std::size_t ez = 0; ez < g.nez(); ++ez)
-    for (std::size_t ey = 0; ey < g.ney(); ++ey)
-      for (std::size_t ex = 0; ex < g.nex(); ++ex) {
-        const std::size_t e = g.element(ex, ey, ez);
-        if (is_void(e)) continue;
-        const double hx = g.x_m[ex + 1] - g.x_m[ex], hy = g.y_m[ey + 1] - g.y_m[ey], hz = g.z_m[ez + 1] - g.z_m[ez];
-        const ElementNodes nodes{g, ex, ey, ez};
-        for (int c = 0; c <= n; ++c) {
-          const auto& m = regions_[level_region(e, c)];
-          const double amax = layer.alpha_max_per_s(m.cs_m_s());
-          const std::size_t iz = ez * std::size_t(n) + std::size_t(c);
-          for (int b = 0; b <= n; ++b)
-            for (int a = 0; a <= n; ++a) {
-              const std::size_t ix = ex * std::size_t(n) + std::size_t(a), iy = ey * std::size_t(n) + std::size_t(b);
-              const double d = std::max({dx[ix], dy[iy], dz[iz]});
-              if (d <= 0) continue;
-              const double alpha = amax * std::pow(d / L, layer.power);
-              const double mass = m.rho_kg_m3 * w[a] * w[b] * w[c] * hx * hy * hz / 8;  // this element's share
-              const std::size_t nd = nodes(a, b, c);
-              for (int k = 0; k < 3; ++k) layer_damping_[dof(nd, k)] += alpha * mass;
-            }
+  for_each_solid_element(*this, [&](std::size_t ex, std::size_t ey, std::size_t ez, std::size_t e, double hx, double hy,
+                                    double hz) {
+    const ElementNodes nodes{g, ex, ey, ez};
+    for (int c = 0; c <= n; ++c) {
+      const auto& m = regions_[level_region(e, c)];
+      const double amax = layer.alpha_max_per_s(m.cs_m_s());
+      const std::size_t iz = ez * std::size_t(n) + std::size_t(c);
+      for (int b = 0; b <= n; ++b)
+        for (int a = 0; a <= n; ++a) {
+          const std::size_t ix = ex * std::size_t(n) + std::size_t(a), iy = ey * std::size_t(n) + std::size_t(b);
+          const double d = std::max({dx[ix], dy[iy], dz[iz]});
+          if (d <= 0) continue;
+          const double alpha = amax * std::pow(d / L, layer.power);
+          const double mass = m.rho_kg_m3 * w[a] * w[b] * w[c] * hx * hy * hz / 8;  // this element's share
+          const std::size_t nd = nodes(a, b, c);
+          for (int k = 0; k < 3; ++k) layer_damping_[dof(nd, k)] += alpha * mass;
         }
-      }
+    }
+  });
   for (std::size_t i = 0; i < n_dofs(); ++i)
     if (!fixed_[i]) dashpot_[i] += layer_damping_[i];
 }

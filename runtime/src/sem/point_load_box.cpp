@@ -72,10 +72,7 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   const double al = c.absorbing_layer_m, ag = c.absorbing_growth;
   g.x_m = partition(c.quarter ? 0.0 : -L, L, c.size_m, {}, c.quarter ? 0.0 : al, al, ag);
   g.y_m = partition(c.quarter ? 0.0 : -L, L, c.size_m, {}, c.quarter ? 0.0 : al, al, ag);
-  std::vector<double> breaks;
-  double depth = 0;
-  for (std::size_t i = 0; i + 1 < c.layers.size(); ++i) breaks.push_back(-(depth += c.layers[i].thickness_m));
-  g.z_m = partition(-c.depth_m, 0.0, c.size_m, breaks, al, 0.0, ag);
+  g.z_m = partition(-c.depth_m, 0.0, c.size_m, ground::interface_z(c.layers), al, 0.0, ag);
   // The model and the stepper's state before anything of the size of the model is allocated (the records
   // join the estimate once the step is known, below).
   require_memory(estimate_box_memory(g.n_nodes(), 0, 0, false, false), "--size-m",

@@ -30,9 +30,8 @@ SlabRecord run_slab(const SurfaceWaveReflectionCase& c, double x_in, double z_in
   const double h = c.size_m, grow = layer_m > 0 ? c.growth : 1.0;
   g.x_m = partition(0, x_end, h, {x_in}, 0, layer_m, grow);
   g.y_m = {0, h};
-  std::vector<double> zb{-z_in};
-  double top = 0;
-  for (std::size_t i = 0; i + 1 < c.layers.size(); ++i) zb.push_back(top -= c.layers[i].thickness_m);
+  std::vector<double> zb = ground::interface_z(c.layers);
+  zb.push_back(-z_in);
   g.z_m = partition(-depth, 0, h, zb, layer_m, 0, grow);
   g.faces[x_min] = g.faces[y_min] = g.faces[y_max] = Face::symmetry;
   std::vector<fem::Material> regions;

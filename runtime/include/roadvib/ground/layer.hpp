@@ -15,6 +15,14 @@ struct Layer {
   fem::Material material;  ///< its name is the region's name
 };
 
+/// z of the interfaces between the layers, top first (negative; none for a half-space alone).
+inline std::vector<double> interface_z(const std::vector<Layer>& layers) {
+  std::vector<double> z;
+  double top = 0;
+  for (std::size_t i = 0; i + 1 < layers.size(); ++i) z.push_back(top -= layers[i].thickness_m);
+  return z;
+}
+
 /// Index of the layer (top first, the last the half-space) that holds depth z (z <= 0, the surface at 0).
 inline std::size_t layer_at(const std::vector<Layer>& layers, double z_m) {
   double top = 0;
