@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <cstdio>
 #include <fmt/format.h>
 #include <sstream>
@@ -39,14 +40,16 @@ int run_one(const std::string& spec) {
   const std::string method = spec.substr(0, colon);
   const double h = std::stod(spec.substr(colon + 1));
   const auto soil = fem::Material::from_speeds("halfspace", 150, 300, 1900, 0, "soil");
-  const std::vector<double> receivers{8, 16, 24};
-  const double duration = 0.35;
+  std::vector<double> receivers{8, 16, 24};
+  double duration = 0.35;
   const auto t_start = std::chrono::steady_clock::now();
   std::ostringstream log;
   std::vector<double> t;
   std::vector<std::vector<double>> vz, vr;
   double t0 = 0, dt = 0, per_step = 0, rss = 0;
   long dofs = 0, factor_nnz = 0;
+  std::optional<reference::LayeredHalfSpace> layered;  // set: errors against the layered reference
+  std::string note;
   if (method == "layered" || method == "layered-damped") {
     // The validation case's layered soil (elastic, or beta = 6.366e-4 s in every layer), Ricker 15 Hz with
     // t0 = 0.08 s, 0.4 s, receivers 4-24 m, lamb's defaults (the absorbing layer included); h = 0: the default
@@ -55,30 +58,21 @@ int run_one(const std::string& spec) {
     const double inf = std::numeric_limits<double>::infinity();
     const std::vector<reference::SoilLayer> stack{{1.5, 130, 260, 1800, beta}, {2.5, 180, 360, 1850, beta}, {inf, 250, 500, 1900, beta}};
     sem::PointLoadBoxCase c;
-    reference::LayeredHalfSpace ref;
+    layered.emplace();
     for (const auto& l : stack) {
       c.layers.push_back({l.thickness_m, fem::Material::from_speeds("layer", l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta, "layer")});
-      ref.layers.push_back({std::isfinite(l.thickness_m) ? l.thickness_m : 0.0, l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta});
+      layered->layers.push_back({std::isfinite(l.thickness_m) ? l.thickness_m : 0.0, l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta});
     }
-    c.receiver_distances_m = {4, 8, 12, 16, 20, 24};
-    c.t0_s = 0.08, c.duration_s = 0.4, c.size_m = h, c.progress = false;
+    receivers = {4, 8, 12, 16, 20, 24}, duration = 0.4;
+    c.receiver_distances_m = receivers;
+    c.t0_s = 0.08, c.duration_s = duration, c.size_m = h, c.progress = false;
     const auto r = sem::run_point_load_box(c, log);
-    std::vector<std::vector<double>> lz, lr;
-    for (std::size_t k = 0; k < c.receiver_distances_m.size(); ++k) lz.push_back(r.recorder.series(k, 5)), lr.push_back(r.recorder.series(k, 4));
-    std::vector<lamb::ReceiverTrace> traces;
-    for (std::size_t k = 0; k < c.receiver_distances_m.size(); ++k)
-      traces.push_back({fmt::format("r{:g}m", c.receiver_distances_m[k]), c.receiver_distances_m[k], &lz[k], &lr[k]});
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    std::ostringstream elog;
-    const auto err = lamb::layered_errors(ref, 15, 0.08, 1000, r.recorder.t_s(), traces, elog);
-    std::printf("%-16s h %6.3f m  DOF %9zu  peak %7.0f MB  dt %.3g s  %8.2f ms/step  stepping %7.1f s  total %7.1f s  "
-                "worst error %6.2f %% (0-0.4 s) over 4-24 m, absorbing layer %.1f m\n",
-                method.c_str(), r.input.size_m, r.n_dofs, r.peak_rss_mb, r.dt_s, 1e3 * r.stepping_s / double(r.n_steps),
-                r.stepping_s, wall, 100 * err.worst_record, r.input.absorbing_layer_m);
-    std::fflush(stdout);
-    return 0;
-  }
-  if (method == "sem" || method == "sem-full") {
+    t = r.recorder.t_s();
+    for (std::size_t k = 0; k < receivers.size(); ++k) vz.push_back(r.recorder.series(k, 5)), vr.push_back(r.recorder.series(k, 4));
+    t0 = r.input.t0_s, dt = r.dt_s, per_step = r.stepping_s / double(r.n_steps), dofs = long(r.n_dofs), rss = r.peak_rss_mb;
+    note = fmt::format(" at 4-24 m; h {:.3f} m, absorbing layer {:.1f} m, stepping {:.1f} s", r.input.size_m,
+                       r.input.absorbing_layer_m, r.stepping_s);
+  } else   if (method == "sem" || method == "sem-full") {
     sem::PointLoadBoxCase c;
     c.layers = {{0, soil}};
     c.receiver_distances_m = receivers;
@@ -114,11 +108,12 @@ int run_one(const std::string& spec) {
   for (std::size_t k = 0; k < receivers.size(); ++k)
     traces.push_back({fmt::format("r{:g}m", receivers[k]), receivers[k], &vz[k], &vr[k]});
   std::ostringstream elog;
-  const auto err = lamb::lamb_errors(150, 300, 1900, 15, t0, 1000, t, traces, elog);
+  const auto err = layered ? lamb::layered_errors(*layered, 15, t0, 1000, t, traces, elog)
+                           : lamb::lamb_errors(150, 300, 1900, 15, t0, 1000, t, traces, elog);
   std::printf("%-16s h %6.3f m  DOF %9ld  factor nnz %11ld  peak %7.0f MB  dt %.3g s  %8.2f ms/step  total %7.1f s  "
-              "worst error %6.2f %% (0-0.35 s), %6.2f %% (windows)\n",
-              method.c_str(), h, dofs, factor_nnz, rss, dt, 1e3 * per_step, wall, 100 * err.worst_record,
-              100 * err.worst_window);
+              "worst error %6.2f %% (0-%.2f s), %6.2f %% (windows)%s\n",
+              method.c_str(), h, dofs, factor_nnz, rss, dt, 1e3 * per_step, wall, 100 * err.worst_record, duration,
+              100 * err.worst_window, note.c_str());
   std::fflush(stdout);
   return 0;
 }
