@@ -7,3 +7,7 @@ if(TARGET roadvib_pipeline)
   roadvib_add_bench(bench_moving_load SOURCES moving_load_bench.cpp
                     LIBS roadvib_pipeline roadvib_post roadvib_layered_reference roadvib_lamb_reference CLI11::CLI11)
 endif()
+# The ground stage's Green's-function route against its moving-load run (the same case), and its cost.
+if(TARGET roadvib_pipeline)
+  roadvib_add_bench(bench_green SOURCES green_bench.cpp LIBS roadvib_pipeline roadvib_post CLI11::CLI11)
+endif()

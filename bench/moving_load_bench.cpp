@@ -9,6 +9,7 @@
 //   ./build/default/bench/bench_moving_load                                  # 50 Hz, the ground stage's defaults
 //   ./build/default/bench/bench_moving_load --absorbing-layer-m auto         # with the absorbing layer
 //   ./build/default/bench/bench_moving_load --fmax-hz 25 --receivers-m 8,16  # a quicker look
+//   ./build/default/bench/bench_moving_load --method green                   # the Green's-function route
 //
 // The soil (loss factor 0.06 in every layer at 15 Hz, beta = eta / (2 pi 15 Hz)) is the validation case's
 // representative data. The ground stage's damping is its band-limited model (Kelvin-Voigt below 8 f_max); the
@@ -56,7 +57,7 @@ double peak(const std::vector<double>& v) { return post::peak_abs(v, 0, 1).value
 int main(int argc, char** argv) {
   CLI::App app{"bench_moving_load: ground_response --road \"\" under the moving truck against the layered reference"};
   std::string out = "/tmp/roadvib_bench_moving_load", receivers = "4,8,12,16,20,24", layer = "none";
-  std::string damping = "band-limited";
+  std::string damping = "band-limited", method = "direct", green_cache;
   std::string soil = "1.5,130,260,1800,0.06;2.5,180,360,1850,0.06;inf,250,500,1900,0.06";
   double fmax = 50, speed = 30, margin = -1, y_margin = -1, depth = -1, size = 0;
   reference::LayeredSettings ref_settings;
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
   app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness");
   app.add_option("--margin-m", margin, "the ground stage's x margin, m (default: the stage's)");
   app.add_option("--y-margin-m", y_margin, "the ground stage's y margin, m (default: the stage's)");
+  app.add_option("--method", method, "the ground stage's route: direct (moving-load run) | green (Green's functions)");
+  app.add_option("--green-cache", green_cache, "the ground stage's Green's-function cache (default: its own)");
   app.add_option("--damping-model", damping, "the ground stage's damping model: band-limited | kelvin-voigt");
   app.add_option("--size-m", size, "the ground stage's element edge, m (0: from its resolution target)");
   app.add_option("--depth-m", depth, "the ground stage's box depth, m (default: the stage's)");
@@ -89,7 +92,7 @@ int main(int argc, char** argv) {
   if (margin >= 0) gc.margin = margin;
   if (y_margin >= 0) gc.y_margin = y_margin;
   if (depth >= 0) gc.depth = depth;
-  gc.size = size, gc.damping = damping;
+  gc.size = size, gc.damping = damping, gc.method = method, gc.green_cache = green_cache;
   const auto gr = stage("ground_response", [&] { stages::run_ground_stage(gc); });
 
   // The ground stage's record: receivers.csv in the force file's time, output step gc.output_dt.
@@ -130,9 +133,9 @@ int main(int argc, char** argv) {
   const long pad = post::default_pad(sos, fc, fs);
   auto lp = [&](const std::vector<double>& x) { return post::filtfilt(sos, x, pad); };
   std::printf("\nbench_moving_load: truck at %g km/h over the plateau, point tyres, dynamic loads, no road; soil %s; "
-              "f_max %g Hz, absorbing layer %s; both low-passed at %g Hz (zero-phase Butterworth, order 4); "
+              "f_max %g Hz, absorbing layer %s, route %s; both low-passed at %g Hz (zero-phase Butterworth, order 4); "
               "record %.3f..%.3f s\n",
-              speed, soil.c_str(), fmax, layer.c_str(), fc, t.front(), t.back());
+              speed, soil.c_str(), fmax, layer.c_str(), method.c_str(), fc, t.front(), t.back());
   std::printf("  %8s %12s %12s %9s %12s %9s %9s %9s %9s\n", "d_m", "PPVz_ref", "PPVz", "dPPVz_%", "PPVy_ref", "dPPVy_%",
               "L2_vz_%", "L2_vy_%", "L2_vx_%");
   double worst_ppv = 0, worst_l2 = 0;

@@ -14,6 +14,9 @@
 // default to the representative values of the validation case (printed as such).
 // Writes DIR/receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2 per receiver d0m, d1m, ...; t_s in the force
 // file's time), DIR/surface.pvd + DIR/snapshots/*.vtu, DIR/resolution.txt, DIR/case.toml, DIR/run.json.
+// --method green: the same receivers.csv from the Green's functions of the wheel tracks (one impulse run per
+// track, cached in --green-cache DIR; stages/ground/green_route.hpp), no snapshots:
+//   ./build/default/examples/ground_response --forces results/vehicle/contact_forces.csv --fmax-hz 15 --method green --out results/g
 // The stage itself (schema and run) is stages/ground.
 #include "ground_stage.hpp"
 #include "roadvib/common/program.hpp"

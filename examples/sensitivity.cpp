@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
     base.set_default("obstacle.type", std::string("trapezoid"));
     base.set_default("ground.fmax_hz", kQuickFmax_hz);
     base.set_default("output.snapshot_every", std::int64_t(0));  // no VTU snapshots per scenario
+    base.set_default("ground.method", std::string("green"));     // one impulse run per wheel track, then convolutions
     const bool full = cli.full;
     std::vector<Scenario> scenarios = base.sensitivity.scenarios ? *base.sensitivity.scenarios : default_scenarios();
     std::vector<double> sweep = base.sensitivity.sweep_speeds_km_h ? *base.sensitivity.sweep_speeds_km_h
@@ -141,6 +142,13 @@ int main(int argc, char** argv) {
     require(!plan.empty(), "sensitivity.scenarios", "no scenario to run");
     const bool lead_given = base.has("ground.lead_m");
     for (auto& p : plan) set_lead(p);
+    // With the Green's functions every scenario takes the longest lead: the same reach along x for all, so
+    // that one set of impulse runs serves every scenario (the convolution's cost hardly grows with it).
+    if (!lead_given && base.text("ground.method") == "green") {
+      double lead = 0;
+      for (const auto& p : plan) lead = std::max(lead, std::stod(p.rc.text("ground.lead_m")));
+      for (auto& p : plan) p.rc.set("ground.lead_m", lead, "sensitivity (the longest lead of the scenarios)");
+    }
     if (cli.dry_run) {
       for (const auto& p : plan) {
         std::printf("# %s\n", p.name.c_str());

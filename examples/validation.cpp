@@ -2,6 +2,8 @@
 // 30 km/h over the 1.7 m x 54 mm trapezoidal plateau (vehicle step) -> contact forces -> the layered road
 // and soil (ground step) -> receivers every metre from 0 to 24 m -> post-processing (PPV, spectra, DIN 4150).
 //
+// The ground step convolves the tyre forces with the Green's functions of the wheel tracks (cached, see
+// ground_response --method green; --direct: the moving-load run, which also writes the surface snapshots).
 // Sample runs (quick default: ground resolution 15 Hz; --full: the paper's 50 Hz):
 //   ./build/default/examples/validation --out results/validation
 //   ./build/default/examples/validation --case examples/cases/validation.toml --speed-kmh 60 --out results/v60
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   return guarded("validation", [&] {
     RunCase rc = cli.load();
     rc.set_default("ground.fmax_hz", 15.0);  // the quick default (ground_response's own default is the paper's 50 Hz)
+    rc.set_default("ground.method", std::string("green"));  // Green's functions of the wheel tracks (--direct: moving load)
     if (rc.sensitivity.scenarios || rc.sensitivity.sweep_speeds_km_h)
       std::printf("validation: the case's [sensitivity] section is read by sensitivity only\n");
     if (cli.dry_run) {
@@ -101,9 +104,13 @@ int main(int argc, char** argv) {
       std::printf("  %5.0f m  %7.4f  %7.4f  %7.4f  %7.4f   %6.1f  %s\n", r.distance_m[i], r.ppv_x_mm_s[i], r.ppv_y_mm_s[i],
                   r.ppv_z_mm_s[i], r.ppv_vector_mm_s[i], r.dominant_frequency_hz[i],
                   dw[i].is_null() ? "-" : fmt::format("{:.1f}", dw[i].get<double>()).c_str());
+    const bool direct = rc.text("ground.method") == "direct";
     std::printf("\ntotal %.1f s, peak memory %.0f MB. Wrote %s and resolved_case.toml; plots: vehicle/contact_forces.png, "
-                "post/velocity_d8m.png (Fig. 6), post/ppv_vs_distance.png (Fig. 7); ParaView: ground/surface.pvd\n",
-                r.seconds(), r.peak_memory_mb(), dir->final_path("summary.json").c_str());
+                "post/velocity_d8m.png (Fig. 6), post/ppv_vs_distance.png (Fig. 7); %s\n",
+                r.seconds(), r.peak_memory_mb(), dir->final_path("summary.json").c_str(),
+                direct ? "ParaView: ground/surface.pvd"
+                       : "ground step by the Green's functions of the wheel tracks (--direct for the moving-load run and "
+                         "its ParaView snapshots ground/surface.pvd)");
     return 0;
   });
 }

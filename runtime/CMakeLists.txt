@@ -37,3 +37,10 @@ endif()
 # Post-processing of receiver histories: filters, PPV, spectra (FFTW), DIN 4150 values.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 roadvib_runtime_layer(roadvib_post post PkgConfig::FFTW3)
+# Green's functions of x-invariant roads: impulse runs per wheel track, their HDF5 cache, convolution.
+# FindHDF5 probes its C component with a C try_compile, so C must be enabled (the project is CXX-only);
+# GLOBAL lets tests/green link HDF5::HDF5 too (their checks read and write files with the C API).
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C GLOBAL)
+roadvib_runtime_layer(roadvib_green green roadvib_sem roadvib_post PkgConfig::FFTW3)
+target_link_libraries(roadvib_green PRIVATE HDF5::HDF5)

@@ -10,7 +10,8 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev  # ground mesher (TBB: CGAL Parallel_tag)
   libtomlplusplus-dev libcli11-dev libfmt-dev  # case files, options, formatting
   libgtest-dev libexpat1-dev       # tests (expat: XML check of the VTU snapshots)
-  libfftw3-dev                     # spectra
+  libfftw3-dev                     # spectra, convolution with the Green's functions
+  libhdf5-dev                      # the Green's functions' cache (HDF5 files)
   nlohmann-json3-dev               # JSON reports
   gnuplot-nox fonts-dejavu-core    # PNG plots (and a font for their labels)
   python3-vtk9                     # tests: the VTU/PVD snapshots read back by VTK's own readers

@@ -13,8 +13,9 @@ function(roadvib_add_gtest name)
   roadvib_warnings(${name})
   # One OpenMP thread per test: CTest runs tests side by side on the 2 cores, and oversubscribed OpenMP
   # barriers are many times slower than one thread.
+  # The Green's functions' cache of the programs the tests run: in the build tree, not the user's home.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${A_LABELS}"
-                       ENVIRONMENT "OMP_NUM_THREADS=1")
+                       ENVIRONMENT "OMP_NUM_THREADS=1;ROADVIB_GREEN_CACHE=${PROJECT_BINARY_DIR}/test-green-cache")
 endfunction()
 
 # A python3 with VTK's own readers and filters (Debian's python3-vtk9, installed by scripts/setup.sh): the

@@ -1,7 +1,10 @@
-// The ground stage: its schema and the run of the paper's model on the spectral-element box (runtime/sem):
-// the receivers, the time window in the force file's time, the box around the load path, the moving tyre
-// loads, the resolution check, the stepping and the output files.
+// The ground stage: its schema and the moving-load run of the paper's model on the spectral-element box
+// (runtime/sem): the moving tyre loads, the stepping and receivers.csv (the shared setup: ground_setup.cpp;
+// the Green's-function route: green_route.cpp).
 #include "ground_stage.hpp"
+
+#include "ground_setup.hpp"
+#include "green_route.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,60 +27,6 @@
 
 namespace roadvib::stages {
 
-namespace {
-
-/// The largest damping ratio of the model's regions at f (Material::damping_ratio, paper eq. 2).
-double max_damping_ratio(const sem::ElasticBox& box, double f_hz) {
-  double xi = 0;
-  for (const auto& m : box.regions()) xi = std::max(xi, m.damping_ratio(f_hz));
-  return xi;
-}
-
-/// First time at which x(t) >= x (linear interpolation); the last time if never.
-double time_at(const std::vector<double>& t, const std::vector<double>& x, double target) {
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (x[i] >= target) return t[i - 1] + (t[i] - t[i - 1]) * (target - x[i - 1]) / std::max(1e-300, x[i] - x[i - 1]);
-  return t.back();
-}
-
-/// Soil layers -> materials (beta = eta / (2 pi f_eta), paper eq. 3).
-std::vector<ground::Layer> soil_materials(const std::vector<LayerSpec>& layers, double f_eta) {
-  std::vector<ground::Layer> out;
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const auto& L = layers[i];
-    const std::string item = fmt::format("--soil layer {}", i + 1);
-    require(L.eta >= 0, item, "the loss factor must not be negative");
-    out.push_back({L.thickness_m,
-                   fem::Material::from_speeds(L.name, L.shear_speed(), L.compression_speed(), L.rho_kg_m3,
-                                              fem::Material::beta_from_loss_factor(L.eta, f_eta), item)});
-  }
-  return out;
-}
-
-/// Road layers -> materials (undamped: the validation case gives no road damping).
-std::vector<ground::Layer> road_materials(const std::vector<LayerSpec>& layers) {
-  std::vector<ground::Layer> out;
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const auto& L = layers[i];
-    out.push_back({L.thickness_m, fem::Material::from_moduli(L.name, L.young_modulus(), L.poisson_ratio(), L.rho_kg_m3, 0.0,
-                                                            fmt::format("--road layer {}", i + 1))});
-  }
-  return out;
-}
-
-
-/// The loads line's wheels: "4 wheels (the file's per-wheel columns) at y = 1, -1, 1, -1 m" or "2 axles as 4
-/// wheels at y = -1, 1, -1, 1 m (track 2 m)"; a wheel whose y varies over the run shows its range LO..HI.
-std::string wheels_text(const sem::WheelForces& f, const std::vector<std::pair<double, double>>& y) {
-  std::string ys;
-  for (const auto& [lo, hi] : y)
-    ys += (ys.empty() ? "" : ", ") + (lo == hi ? fmt::format("{:g}", lo) : fmt::format("{:g}..{:g}", lo, hi));
-  if (f.per_wheel) return fmt::format("{} wheels (the file's per-wheel columns) at y = {} m", f.n_wheels(), ys);
-  return fmt::format("{} axles as {} wheels at y = {} m (track {:g} m)", f.n_wheels() / 2, f.n_wheels(), ys,
-                     f.track_width_m);
-}
-
-}  // namespace
 
 std::vector<double> parse_distances(const std::string& text, const std::string& item) {
   std::vector<double> dist;
@@ -127,6 +76,21 @@ void ground_schema(Schema& s, GroundCase& c) {
         "auto (7.5 shear wavelengths at f_max of the slowest soil layer) | none");
   s.add("absorbing_amplitude", c.absorbing_amplitude, "amplitude left after a shear wave's round trip through the absorbing layer");
   s.add("absorbing_growth", c.absorbing_growth, "element size at the box's faces over the size inside (elements grow through the layer)");
+  s.add("method", c.method,
+        "direct (the moving-load run) | green (convolution with the Green's functions of the wheel tracks, computed "
+        "once per ground and track and cached: the road and soil are invariant along x)");
+  s.add("green_cache", c.green_cache,
+        "folder of the Green's functions' cache (empty: $ROADVIB_GREEN_CACHE, else $XDG_CACHE_HOME/roadvib/green, else "
+        "~/.cache/roadvib/green)", "ground.green_cache");
+  s.add("green_compute", c.green_compute,
+        "missing (compute the tracks the cache lacks) | never (cached tracks only: an error names what is missing) | "
+        "always (recompute and replace)");
+  s.add("green_x_max_m", c.green_x_max,
+        "distance along x from a load to which its Green's functions are recorded, m (0: the run's farthest wheel from "
+        "the receiver line, rounded up to 2 m)");
+  s.add("green_duration_s", c.green_duration,
+        "length of the Green's functions after the impulse, s (0: the slowest surface wave's travel to the farthest "
+        "recorded point + 1 s)");
   s.add("damping_cutoff_hz", c.cutoff, "cut-off of the band-limited damping, Hz (0: 8 x f_max)");
   s.add("local_time_stepping", c.lts,
            "substeps for the road's stiff elements (Diaz and Grote 2009); off: the whole model at the asphalt's step");
@@ -160,201 +124,71 @@ void ground_schema(Schema& s, GroundCase& c) {
 }
 
 void run_ground_stage(const GroundCase& c) {
-    require(!c.forces.empty(), "--forces", "a contact_forces.csv of the vehicle step is required");
-    require(!c.out.empty(), "--out", "an output directory is required");
-    require(c.mesh.empty(), "--mesh",
-            "reading mesh_ground's tetrahedral mesh is not supported by the spectral-element ground model (it builds its "
-            "own box from --soil, --road and the resolution target); leave --mesh out");
-    require(c.output_dt >= 0, "--output-dt-s", "must not be negative");
-    // The box and the resolution target, checked here under the options' names before any work.
-    auto got = [](double v) { return fmt::format(", got {:g}", v); };
-    require(c.fmax > 0, "--fmax-hz", "must be > 0" + got(c.fmax));
-    require(c.ppw > 0, "--points-per-wavelength", "must be > 0" + got(c.ppw));
-    require(c.order >= 1 && c.order <= 8, "--order", "must be 1..8" + got(c.order));
-    require(c.size >= 0, "--size-m", "must not be negative (0: from the resolution target)" + got(c.size));
-    require(c.dt >= 0, "--dt-s", "must not be negative (0: 0.9 of the stable step)" + got(c.dt));
-    require(c.depth > 0, "--depth-m", "must be > 0" + got(c.depth));
-    require(c.margin >= 0, "--margin-m", "must not be negative" + got(c.margin));
-    require(c.y_margin >= 0, "--y-margin-m", "must not be negative" + got(c.y_margin));
-    require(c.road_width > 0, "--road-width-m", "must be > 0" + got(c.road_width));
-    require(c.patch_l > 0, "--patch-length-m", "must be > 0" + got(c.patch_l));
-    require(c.patch_w > 0, "--patch-width-m", "must be > 0" + got(c.patch_w));
-    require(c.ramp >= 0, "--ramp-s", "must not be negative" + got(c.ramp));
-    require(c.t_start >= 0, "--t-start-s", "must not be negative (0: automatic)" + got(c.t_start));
-    require(c.eta_f > 0, "--eta-frequency-hz", "must be > 0" + got(c.eta_f));
-    const auto load_part = sem::parse_load_part(c.load);
-    const auto forces = sem::read_wheel_forces(c.forces, c.track.value_or(kDefaultTrackWidth_m));
-    if (forces.per_wheel && c.track)
-      throw InputError("--track-width-m",
-                       fmt::format("{} has per-wheel columns: its y_wheel{{j}}_m give each wheel's lateral position, so a "
-                                   "track width does not apply (it is used for per-axle files only); leave "
-                                   "--track-width-m out",
-                                   c.forces));
-    const std::vector<double> dist = parse_distances(c.receivers, "--receivers-m");
-    const double rmax = *std::max_element(dist.begin(), dist.end());
-    const double rmin = *std::min_element(dist.begin(), dist.end());
-    // Time window in the force file's time (wheels are numbered front to rear).
-    const auto& front = forces.wheels.front();
-    const auto& rear = forces.wheels.back();
-    const double t0 = c.t_start > 0 ? c.t_start : std::max(forces.t_s.front(), time_at(forces.t_s, front.x_m, -c.lead_m - c.x_shift));
-    require(c.duration >= 0, "--duration-s", fmt::format("must not be negative (0: automatic), got {:g} s", c.duration));
-    const double dur = c.duration > 0 ? c.duration : time_at(forces.t_s, rear.x_m, 3.0 - c.x_shift) + 0.5 - t0;
-    require(dur > 0, "--duration-s", "the run would have no length");
-    // Box around the load path and the receivers; each wheel's y range over the run.
-    double xlo = 1e300, xhi = -1e300;
-    std::vector<std::pair<double, double>> wheel_y(forces.n_wheels(), {1e300, -1e300});
-    for (std::size_t j = 0; j < forces.n_wheels(); ++j) {
-      const auto& w = forces.wheels[j];
-      for (std::size_t i = 0; i < forces.t_s.size(); ++i)
-        if (forces.t_s[i] >= t0 - 1e-9 && forces.t_s[i] <= t0 + dur + 1e-9) {
-          xlo = std::min(xlo, w.x_m[i] + c.x_shift), xhi = std::max(xhi, w.x_m[i] + c.x_shift);
-          wheel_y[j].first = std::min(wheel_y[j].first, w.y_m[i]), wheel_y[j].second = std::max(wheel_y[j].second, w.y_m[i]);
-        }
+  require(c.method == "direct" || c.method == "green", "--method",
+          "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
+          "tracks), got '" + c.method + "'");
+  const GroundSetup s = prepare_ground(c);
+  if (c.method == "green") return run_green_route(c, s);
+  const auto& forces = s.forces;
+  const auto& ms = s.model;
+  const double t0 = s.t0_s, dur = s.duration_s;
+  auto model = sem::build_ground_model(ms);
+  if (s.load_part == sem::LoadPart::total && c.springs)
+    model.box.set_boundary_springs({0.5 * (s.x_lo_m + s.x_hi_m), 0.0, 0.0});
+  sem::MovingLoadOptions lo;
+  lo.patch_length_m = c.patch_l, lo.patch_width_m = c.patch_w, lo.y_path_m = 0;
+  lo.x_shift_m = c.x_shift, lo.load = s.load_part;
+  if (!ms.road.empty()) lo.y_road_min_m = model.road_y_min_m, lo.y_road_max_m = model.road_y_max_m;
+  const sem::MovingTyreLoads loads(model.box, forces, lo);
+  sem::GroundRunCase gc;
+  gc.t_begin_s = t0, gc.duration_s = dur, gc.ramp_s = c.ramp, gc.dt_s = c.dt;
+  for (double d : s.distances_m) gc.receivers.push_back({receiver_name(d), {c.receiver_x, -d, model.surface_z_m(-d)}});
+  loads.validate(t0, t0 + dur);  // before the output directory exists
+  for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
+  OutputDir dir(c.out);
+  std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
+              "shared/reference/validation-case.md unless set (not measured)\n");
+  std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
+              "y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
+              sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), t0, t0 + dur, s.x_lo_m, s.x_hi_m,
+              ms.x_min_m, ms.x_max_m, ms.y_min_m, ms.y_max_m, ms.depth_m, ms.absorbing_layer_m);
+  // Resolution check before stepping.
+  gc.local_time_stepping = c.lts;
+  gc.damping_cutoff_hz = s.damping_cutoff_hz;
+  gc.steps = sem::plan_ground_steps(model, c.dt, c.lts, s.damping_cutoff_hz);
+  const double dt = gc.steps.dt_s;
+  gc.dt_s = dt;
+  const auto report =
+      report_model(c, model, gc.steps, static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size());
+  gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
+  std::fflush(stdout);
+  auto res = sem::run_ground(model, loads, gc, std::cout, &dir);
+  // receivers.csv in the force file's time, decimated to output_dt by block means (centred in each block).
+  Table full = res.recorder.table();
+  const auto k = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / res.dt_s))) : 1;
+  Table table;
+  for (std::size_t q = 0; q < full.columns.size(); ++q) {
+    std::vector<double> col;
+    for (std::size_t i = 0; i + k <= full.data[q].size(); i += k) {
+      double m = 0;
+      for (std::size_t j = 0; j < k; ++j) m += full.data[q][i + j];
+      col.push_back(m / double(k));
     }
-    require(xlo <= xhi, "--forces", fmt::format("{}: no samples between t = {:g} and {:g} s", c.forces, t0, t0 + dur));
-    double ywlo = 1e300, ywhi = -1e300;
-    for (const auto& [lo, hi] : wheel_y) ywlo = std::min(ywlo, lo), ywhi = std::max(ywhi, hi);
-    sem::GroundModelSpec ms;
-    ms.soil = soil_materials(c.soil, c.eta_f);
-    ms.road = road_materials(c.road);
-    ms.road_width_m = c.road_width, ms.road_axis_y_m = c.road_axis;
-    ms.x_min_m = std::min(xlo, c.receiver_x) - c.margin, ms.x_max_m = std::max(xhi, c.receiver_x) + c.margin;
-    // y: the receivers on both sides (receiver at y = -d), the wheels' patches (a patch width beyond the
-    // wheels' centres) and the road strip, each with the margin. Without a road, symmetric wheels and
-    // receivers give a box symmetric about the centre line y = 0.
-    const bool road = !ms.road.empty();
-    const double inf = std::numeric_limits<double>::infinity();
-    ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - c.y_margin;
-    ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + c.y_margin;
-    // The absorbing layer lies outside the margins: each absorbing face moves out by its thickness.
-    double cs_min = std::numeric_limits<double>::infinity();
-    for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
-    const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
-    require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
-    require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
-    ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;
-    ms.absorbing_layer_m = layer, ms.absorbing_amplitude = c.absorbing_amplitude, ms.absorbing_growth = c.absorbing_growth;
-    ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
-    ms.x_breaks_m = {c.receiver_x};
-    auto model = sem::build_ground_model(ms);
-    if (load_part == sem::LoadPart::total && c.springs)
-      model.box.set_boundary_springs({0.5 * (xlo + xhi), 0.0, 0.0});
-    sem::MovingLoadOptions lo;
-    lo.patch_length_m = c.patch_l, lo.patch_width_m = c.patch_w, lo.y_path_m = 0;
-    lo.x_shift_m = c.x_shift, lo.load = load_part;
-    if (road) lo.y_road_min_m = model.road_y_min_m, lo.y_road_max_m = model.road_y_max_m;
-    const sem::MovingTyreLoads loads(model.box, forces, lo);
-    sem::GroundRunCase gc;
-    gc.t_begin_s = t0, gc.duration_s = dur, gc.ramp_s = c.ramp, gc.dt_s = c.dt;
-    for (double d : dist) gc.receivers.push_back({receiver_name(d), {c.receiver_x, -d, model.surface_z_m(-d)}});
-    loads.validate(t0, t0 + dur);  // before the output directory exists
-    for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
-    OutputDir dir(c.out);
-    const std::string wheels = wheels_text(forces, wheel_y);
-    std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
-                "shared/reference/validation-case.md unless set (not measured)\n");
-    std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
-                "y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
-                sem::to_string(load_part), wheels.c_str(), c.forces.c_str(), t0, t0 + dur, xlo, xhi, ms.x_min_m,
-                ms.x_max_m, ms.y_min_m, ms.y_max_m, ms.depth_m, ms.absorbing_layer_m);
-    // Resolution check before stepping.
-    std::vector<std::string> warnings;
-    gc.local_time_stepping = c.lts;
-    require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
-            "expected band-limited or kelvin-voigt, got '" + c.damping + "'");
-    require(c.cutoff >= 0, "--damping-cutoff-hz", "must not be negative");
-    const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
-    require(fc == 0 || fc >= 2 * c.fmax, "--damping-cutoff-hz",
-            fmt::format("{:g} Hz is too close to f_max = {:g} Hz (the damping would differ from the paper's inside the "
-                        "band): use at least 2 f_max", fc, c.fmax));
-    gc.damping_cutoff_hz = fc;
-    gc.steps = sem::plan_ground_steps(model, c.dt, c.lts, fc);
-    const double dt = gc.steps.dt_s;
-    gc.dt_s = dt;
-    const auto report = sem::box_resolution(model.box, c.fmax, c.eta_f, dt,
-                                            gc.steps.fine_element.empty() ? nullptr : &gc.steps.fine_element,
-                                            gc.steps.substeps);
-    const auto resolution = ground::format_resolution(report);
-    warnings = ground::resolution_warnings(report);
-    for (const auto& l : resolution) std::printf("%s\n", l.c_str());
-    if (fc > 0) {
-      // Loss tangent and modulus of the band-limited model against Kelvin-Voigt (ExplicitStepper's header):
-      // M* = M (1 + i w beta / (1 + i w tau)); damping lower by 1 - 1 / (1 + (w tau)^2 + beta w^2 tau), speed
-      // higher by ~ beta w^2 tau / (2 (1 + (w tau)^2)).
-      auto lower = [&](double f) {
-        const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
-        return 100 * (1 - 1 / (1 + wt * wt + bw * wt));
-      };
-      auto faster = [&](double f) {
-        const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
-        return 50 * bw * wt / (1 + wt * wt);
-      };
-      std::printf("  damping model: band-limited at %g Hz (the paper's Kelvin-Voigt below it; damping %.2f %% lower and waves "
-                  "%.2f %% faster than the paper's at %g Hz, %.1f %% and %.2f %% at f_max)\n",
-                  fc, lower(c.eta_f), faster(c.eta_f), c.eta_f, lower(c.fmax), faster(c.fmax));
-    } else {
-      std::printf("  damping model: Kelvin-Voigt (the paper's beta K at every frequency)\n");
-    }
-    // Memory before the stepper allocates: refused, with the figures, when it would not fit.
-    const auto memory = sem::estimate_box_memory(model.box.grid().n_nodes(),
-                                                 static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size(),
-                                                 gc.steps.damping_tau_s > 0, !gc.steps.fine_element.empty());
-    std::printf("%s\n", sem::format_memory_estimate(memory).c_str());
-    sem::require_memory(memory, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");
-    for (const auto& w : warnings) std::printf("warning: %s\n", w.c_str());
-    gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
-    std::fflush(stdout);
-    auto res = sem::run_ground(model, loads, gc, std::cout, &dir);
-    // receivers.csv in the force file's time, decimated to output_dt by block means (centred in each block).
-    Table full = res.recorder.table();
-    const auto k = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / res.dt_s))) : 1;
-    Table table;
-    for (std::size_t q = 0; q < full.columns.size(); ++q) {
-      std::vector<double> col;
-      for (std::size_t i = 0; i + k <= full.data[q].size(); i += k) {
-        double m = 0;
-        for (std::size_t j = 0; j < k; ++j) m += full.data[q][i + j];
-        col.push_back(m / double(k));
-      }
-      table.add_column(full.columns[q], col);
-    }
-    for (double& t : table.data[0]) t += t0;
-    write_csv(dir.file("receivers.csv"), table);
-    {
-      std::ofstream f(dir.file("resolution.txt"));
-      for (const auto& l : resolution) f << l << "\n";
-      for (const auto& w : warnings) f << "warning: " << w << "\n";
-    }
-    {
-      // A per-axle file ran with the track width it was split over (written out, as every default is).
-      GroundCase resolved = c;
-      if (!forces.per_wheel) resolved.track = forces.track_width_m;
-      std::ofstream f(dir.file("case.toml"));
-      f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n"
-        << "# loads: " << wheels << "\n"
-        << resolved_case_toml("ground_response", "ground", ground_schema, resolved);
-    }
-    nlohmann::json j;
-    j["representative_data"] = true;
-    j["load"] = sem::to_string(load_part);
-    j["wheel_columns"] = forces.per_wheel;  // false: per-axle columns, two wheels per axle at -+track/2
-    j["track_width_m"] = forces.per_wheel ? nlohmann::json(nullptr) : nlohmann::json(forces.track_width_m);
-    j["wheels"] = nlohmann::json::array();
-    for (std::size_t w = 0; w < forces.n_wheels(); ++w) {
-      nlohmann::json jw = {{"y_min_m", wheel_y[w].first}, {"y_max_m", wheel_y[w].second}};
-      if (forces.per_wheel) jw["wheel"] = w + 1; else jw["axle"] = forces.wheels[w].axle;
-      j["wheels"].push_back(jw);
-    }
-    j["t_begin_s"] = t0, j["duration_s"] = dur, j["dt_s"] = res.dt_s, j["stable_dt_s"] = res.stable_dt_s;
-    j["road_substeps"] = res.substeps;
-    j["damping_model"] = fc > 0 ? "band-limited" : "kelvin-voigt", j["damping_cutoff_hz"] = fc;
-    j["elements"] = res.n_elements - res.n_void, j["nodes"] = res.n_nodes, j["dofs"] = res.n_dofs, j["steps"] = res.n_steps;
-    j["setup_s"] = res.setup_s, j["stepping_s"] = res.stepping_s, j["peak_memory_mb"] = res.peak_rss_mb;
-    j["fmax_hz"] = c.fmax, j["warnings"] = warnings, j["output_dt_s"] = double(k) * res.dt_s;
-    std::ofstream(dir.file("run.json")) << j.dump(2) << "\n";
-    dir.commit();
-    std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str(),
-                gc.snapshot_every > 0 ? "surface.pvd, " : "");
+    table.add_column(full.columns[q], col);
+  }
+  for (double& t : table.data[0]) t += t0;
+  write_csv(dir.file("receivers.csv"), table);
+  nlohmann::json j;
+  j["method"] = "direct";
+  j["dt_s"] = res.dt_s, j["stable_dt_s"] = res.stable_dt_s;
+  j["road_substeps"] = res.substeps;
+  j["elements"] = res.n_elements - res.n_void, j["nodes"] = res.n_nodes, j["dofs"] = res.n_dofs, j["steps"] = res.n_steps;
+  j["setup_s"] = res.setup_s, j["stepping_s"] = res.stepping_s, j["peak_memory_mb"] = res.peak_rss_mb;
+  j["output_dt_s"] = double(k) * res.dt_s;
+  write_run_files(dir, c, s, report, j);
+  dir.commit();
+  std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str(),
+              gc.snapshot_every > 0 ? "surface.pvd, " : "");
 }
 
 }  // namespace roadvib::stages

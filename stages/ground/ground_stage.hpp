@@ -36,6 +36,11 @@ struct GroundCase {
   /// layer) or a thickness in m; its round-trip amplitude and element growth (sem::GroundModelSpec).
   std::string absorbing_layer = "none";
   double absorbing_amplitude = 0.1, absorbing_growth = 3;
+  /// "direct": the moving-load run; "green": convolution of the forces with the Green's functions of the
+  /// wheel tracks (the road and soil are invariant along x), computed once per ground and track and kept in
+  /// green_cache (empty: green::default_cache_dir()).
+  std::string method = "direct", green_cache, green_compute = "missing";
+  double green_x_max = 0, green_duration = 0;  ///< 0: automatic (green_route.hpp)
 };
 
 /// Binds every key of the ground stage to `c`.

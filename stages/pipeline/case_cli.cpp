@@ -22,6 +22,7 @@ CaseCli::CaseCli(CLI::App& app) {
       {"ground.load", "--load", "ground loading: total (as in the paper) | dynamic"},
       {"receivers.distances_m", "--receivers-m", "receiver distances, m: \"0:24\" (every metre) or \"0,8,16\""},
       {"ground.fmax_hz", "--fmax-hz", "ground resolution target, Hz"},
+      {"ground.green_cache", "--green-cache", "folder of the Green's functions' cache (default: ~/.cache/roadvib/green)"},
       {"ground.duration_s", "--duration-s", "ground run length, s (0: ground_response's automatic window)"},
       {"post.highpass_hz", "--highpass-hz", "high-pass corner of the post-processing, Hz"},
       {"post.highpass_order", "--highpass-order", "high-pass order of each pass"},
@@ -35,6 +36,7 @@ CaseCli::CaseCli(CLI::App& app) {
   app.add_option("--set", sets_, "any case key SECTION.KEY=VALUE, e.g. --set ground.depth_m=12 (repeatable)");
   app.add_option("--ground-option", ground_extra_,
                  "any ground_response option, e.g. --ground-option=--depth-m=12 (repeatable)");
+  app.add_flag("--direct", direct, "the moving-load ground run instead of the Green's functions' convolution");
   app.add_flag("--full", full, "the paper's ground resolution (50 Hz): long");
   app.add_flag("--dry-run", dry_run, "print the stage command lines and exit (nothing is run or written)");
 }
@@ -70,6 +72,7 @@ RunCase CaseCli::load() const {
   }
   rc.ground_extra = ground_extra_;
   if (full && !fmax_given) rc.set("ground.fmax_hz", 50.0, "--full");
+  if (direct) rc.set("ground.method", std::string("direct"), "--direct");
   return rc;
 }
 

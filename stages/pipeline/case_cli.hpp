@@ -16,9 +16,9 @@ class CaseCli {
  public:
   explicit CaseCli(CLI::App& app);
   /// After app.parse: reads the case file (if any) and applies the command-line overrides. --full sets
-  /// ground.fmax_hz = 50 unless --fmax-hz is given.
+  /// ground.fmax_hz = 50 unless --fmax-hz is given; --direct sets ground.method = direct.
   RunCase load() const;
-  bool full = false, dry_run = false;
+  bool full = false, dry_run = false, direct = false;
   std::string case_file;
 
  private:

@@ -15,3 +15,12 @@ if(TARGET validation AND TARGET sensitivity)
     target_compile_definitions(test_case_reference PRIVATE ROADVIB_WITH_USER_MODELS)
   endif()
 endif()
+# setback_sweep: a two-speed sweep of one vehicle on a very coarse ground (setback table, Green's functions
+# reused by the second speed) and its refusals of bad --speeds-kmh and --vehicles values.
+if(TARGET setback_sweep)
+  find_package(nlohmann_json REQUIRED)
+  roadvib_add_gtest(test_setback_sweep SOURCES test_setback_sweep.cpp LIBS roadvib_common nlohmann_json::nlohmann_json
+                    LABELS pipeline)
+  target_compile_definitions(test_setback_sweep PRIVATE SETBACK_SWEEP_EXE="$<TARGET_FILE:setback_sweep>")
+  add_dependencies(test_setback_sweep setback_sweep)
+endif()

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 #include "../support/files.hpp"
 
@@ -29,15 +30,31 @@ const std::string kTiny =
 
 }  // namespace
 
+TEST(Pipeline, DirectRunsTheMovingLoadAndWritesTheSnapshots) {
+  const fs::path out = fs::temp_directory_path() / ("roadvib_pipeline_direct_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run(std::string(VALIDATION_EXE) + kTiny + " --direct --out " + out.string(), output), 0) << output;
+  const auto ground_run = nlohmann::json::parse(slurp(out / "ground" / "run.json"));
+  EXPECT_EQ(ground_run["method"], "direct");
+  EXPECT_TRUE(fs::exists(out / "ground" / "surface.pvd"));
+  EXPECT_NE(output.find("ParaView: ground/surface.pvd"), std::string::npos) << output;
+  fs::remove_all(out);
+}
+
 TEST(Pipeline, StagesWriteTheirFilesAndRerunAloneExactly) {
   const fs::path out = fs::temp_directory_path() / "roadvib_pipeline_ok";
   fs::remove_all(out);
   std::string output;
   ASSERT_EQ(run(std::string(VALIDATION_EXE) + kTiny + " --out " + out.string(), output), 0) << output;
   for (const char* f : {"summary.json", "vehicle/contact_forces.csv", "vehicle/contact_forces.png", "ground/receivers.csv",
-                        "ground/case.toml", "ground/surface.pvd", "post/ppv.csv", "post/ppv_vs_distance.png",
+                        "ground/case.toml", "post/ppv.csv", "post/ppv_vs_distance.png",
                         "post/velocity_d8m.png", "post/spectra.csv", "post/third_octave.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The ground step by the Green's functions (the default of validation): no surface snapshots.
+  const auto ground_run = nlohmann::json::parse(slurp(out / "ground" / "run.json"));
+  EXPECT_EQ(ground_run["method"], "green");
+  EXPECT_FALSE(fs::exists(out / "ground" / "surface.pvd"));
   const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
   for (const char* k : {"receivers_m", "ppv_mm_s", "dominant_frequency_hz", "kb_fmax", "peak_dynamic_force_N",
                         "representative_data", "seconds", "peak_memory_mb", "warnings"})

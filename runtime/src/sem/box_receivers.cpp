@@ -31,9 +31,8 @@ ground::Receiver locate_receiver(const ElasticBox& box, std::string name, const 
   return r;
 }
 
-void record_step(ground::ReceiverRecorder& recorder, const ExplicitStepper& s) {
-  const auto& receivers = recorder.receivers();
-  std::vector<double> state(ground::kReceiverComponents * receivers.size(), 0.0);
+void step_state(const std::vector<ground::Receiver>& receivers, const ExplicitStepper& s, std::vector<double>& state) {
+  state.assign(ground::kReceiverComponents * receivers.size(), 0.0);
   const auto &u = s.u_prev(), &v0 = s.v_half_prev(), &v1 = s.v_half();
   for (std::size_t r = 0; r < receivers.size(); ++r) {
     double* out = state.data() + ground::kReceiverComponents * r;
@@ -45,6 +44,11 @@ void record_step(ground::ReceiverRecorder& recorder, const ExplicitStepper& s) {
         out[6 + c] += w * (v1[i] - v0[i]) / s.dt();
       }
   }
+}
+
+void record_step(ground::ReceiverRecorder& recorder, const ExplicitStepper& s) {
+  std::vector<double> state;
+  step_state(recorder.receivers(), s, state);
   recorder.record(s.t() - s.dt(), state);
 }
 

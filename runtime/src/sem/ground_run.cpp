@@ -74,6 +74,10 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
   const Stopwatch stepping;
   Progress progress(c.label + ": stepping", c.progress);
   std::vector<std::pair<std::size_t, double>> f;
+  require(c.record_block >= 1, "record_block", "must be at least 1");
+  const auto block = std::size_t(c.record_block);
+  std::vector<double> state, block_sum;
+  double block_t = 0;
   for (std::size_t s = 0; s < n_steps; ++s) {
     f.clear();
     const double t = stepper.t();
@@ -83,7 +87,19 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
       for (auto& p : f) p.second *= w;
     }
     stepper.step(f);
-    record_step(res.recorder, stepper);
+    if (block == 1) {
+      record_step(res.recorder, stepper);
+    } else {
+      // Block means, summed in step order as receivers.csv's decimation sums them.
+      step_state(res.recorder.receivers(), stepper, state);
+      if (s % block == 0) block_sum.assign(state.size(), 0.0), block_t = 0;
+      for (std::size_t i = 0; i < state.size(); ++i) block_sum[i] += state[i];
+      block_t += stepper.t() - stepper.dt();
+      if (s % block == block - 1) {
+        for (double& x : block_sum) x /= double(block);
+        res.recorder.record(block_t / double(block), block_sum);
+      }
+    }
     if (snaps) snaps->record(stepper);
     progress.update(double(s + 1) / double(n_steps));
   }

@@ -64,6 +64,11 @@ std::vector<std::pair<std::size_t, std::vector<double>>> axis_integrals(const st
 
 }  // namespace
 
+/// add_patch_forces with a given Gauss-Legendre rule (exact to degree >= N).
+void add_patch_forces(const ElasticBox& box, const std::vector<double>& gl_x, const std::vector<double>& gl_w,
+                      double x0, double x1, double y0, double y1, double F,
+                      std::vector<std::pair<std::size_t, double>>& out);
+
 LoadPart parse_load_part(const std::string& s) {
   if (s == "total") return LoadPart::total;
   if (s == "dynamic") return LoadPart::dynamic;
@@ -233,10 +238,11 @@ void MovingTyreLoads::nodal_forces(double t, std::vector<std::pair<std::size_t, 
   }
 }
 
-void MovingTyreLoads::add_patch(double x0, double x1, double y0, double y1, double F,
-                                std::vector<std::pair<std::size_t, double>>& out) const {
-  if (!(x1 > x0 && y1 > y0)) throw std::invalid_argument("MovingTyreLoads::add_patch: empty rectangle");
-  const BoxGrid& g = box_.grid();
+void add_patch_forces(const ElasticBox& box, const std::vector<double>& gl_x, const std::vector<double>& gl_w,
+                      double x0, double x1, double y0, double y1, double F,
+                      std::vector<std::pair<std::size_t, double>>& out) {
+  if (!(x1 > x0 && y1 > y0)) throw std::invalid_argument("add_patch_forces: empty rectangle");
+  const BoxGrid& g = box.grid();
   const auto n = std::size_t(g.order);
   const std::size_t iz = g.nzn() - 1;
   const double tol = 1e-9 * std::max(g.x_m.back() - g.x_m.front(), g.y_m.back() - g.y_m.front());
@@ -246,13 +252,26 @@ void MovingTyreLoads::add_patch(double x0, double x1, double y0, double y1, doub
                                                   x0, x1, y0, y1, g.x_m.front(), g.x_m.back(), g.y_m.front(),
                                                   g.y_m.back()));
   const double p = F / ((x1 - x0) * (y1 - y0));  // uniform pressure, Pa
-  const auto ix = axis_integrals(g.x_m, box_.gll(), gl_x_, gl_w_, x0, x1);
-  const auto iy = axis_integrals(g.y_m, box_.gll(), gl_x_, gl_w_, y0, y1);
+  const auto ix = axis_integrals(g.x_m, box.gll(), gl_x, gl_w, x0, x1);
+  const auto iy = axis_integrals(g.y_m, box.gll(), gl_x, gl_w, y0, y1);
   for (const auto& [ey, Iy] : iy)
     for (const auto& [ex, Ix] : ix)
       for (std::size_t b = 0; b <= n; ++b)
         for (std::size_t a = 0; a <= n; ++a)
           out.emplace_back(ElasticBox::dof(g.node(ex * n + a, ey * n + b, iz), 2), -p * Ix[a] * Iy[b]);
+}
+
+
+void MovingTyreLoads::add_patch(double x0, double x1, double y0, double y1, double F,
+                                std::vector<std::pair<std::size_t, double>>& out) const {
+  add_patch_forces(box_, gl_x_, gl_w_, x0, x1, y0, y1, F, out);
+}
+
+void add_patch_forces(const ElasticBox& box, double x0, double x1, double y0, double y1, double F,
+                      std::vector<std::pair<std::size_t, double>>& out) {
+  std::vector<double> gx, gw;
+  gauss_legendre((box.grid().order + 2) / 2, gx, gw);
+  add_patch_forces(box, gx, gw, x0, x1, y0, y1, F, out);
 }
 
 }  // namespace roadvib::sem

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "roadvib/ground/receivers.hpp"
 #include "roadvib/sem/explicit_stepper.hpp"
@@ -15,6 +16,9 @@ namespace roadvib::sem {
 
 /// Locates a receiver; InputError("receiver NAME", ...) when it lies outside the box.
 ground::Receiver locate_receiver(const ElasticBox& box, std::string name, const std::array<double, 3>& p);
+
+/// The state at the start of the step just taken at every receiver: state[9 r + c] (kReceiverComponents).
+void step_state(const std::vector<ground::Receiver>& receivers, const ExplicitStepper& s, std::vector<double>& state);
 
 /// Records the state at the start of the step just taken (call after each ExplicitStepper::step).
 void record_step(ground::ReceiverRecorder& recorder, const ExplicitStepper& s);

@@ -47,6 +47,9 @@ struct GroundRunCase {
   GroundSteps steps;           ///< planned steps (plan_ground_steps); dt_s == 0 here: planned in the run
   std::vector<std::pair<std::string, std::array<double, 3>>> receivers;
   int snapshot_every = 0;      ///< surface VTU every N steps (0: none)
+  /// Record block means of this many steps (at the block's mean time; an incomplete last block is dropped),
+  /// as receivers.csv's output_dt does: 1 records every step. Large receiver sets stay small in memory.
+  int record_block = 1;
   bool progress = true;
   std::string label = "ground_response";
 };

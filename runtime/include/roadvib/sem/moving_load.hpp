@@ -53,6 +53,12 @@ struct WheelPatch {
   double force_N = 0;       ///< downward force of this wheel (its chosen part)
 };
 
+/// Appends the consistent nodal forces of one downward force F_N spread uniformly over the rectangle
+/// [x0, x1] x [y0, y1] of the box's top surface z = 0 (which must lie inside the box: InputError "contact
+/// patch" otherwise).
+void add_patch_forces(const ElasticBox& box, double x0_m, double x1_m, double y0_m, double y1_m, double F_N,
+                      std::vector<std::pair<std::size_t, double>>& out);
+
 class MovingTyreLoads {
  public:
   /// Checks the options and the y position of every wheel whose y is constant in time against the road

@@ -1,0 +1,25 @@
+// The ground stage's Green's-function route (method = green): for a road and soil that do not change along
+// x, one impulse run per wheel track (green/track_green_run.hpp) gives the response to a load anywhere on
+// that track, so that any vehicle, obstacle and speed on the same ground is a convolution
+// (green/convolution.hpp). The functions are cached (green/green_cache.hpp) by a hash of the ground, the
+// box, the resolution, the receivers and the track; a run computes only the tracks the cache lacks.
+//
+// The impulse run's box: the moving-load run's y range, depth, faces and absorbing layer; along x symmetric
+// about the load (x = 0), to x_max + the margin on either side. Its pulse is flat to f_max within 0.1 % and stops at
+// 1.5 f_max (green/pulse.hpp): the result is the moving-load run's with the forces low-passed so.
+#pragma once
+
+#include "ground_setup.hpp"
+
+namespace roadvib::stages {
+
+/// The pulse's stop band over f_max.
+inline constexpr double kGreenStopOverFmax = 1.5;
+/// The automatic length after the travel time of the slowest surface wave to the farthest point, s.
+inline constexpr double kGreenSettle_s = 1.0;
+
+/// Writes receivers.csv, resolution.txt (of the impulse runs' model), case.toml and run.json into c.out,
+/// as run_ground_stage does, from the Green's functions of every wheel track of the force file.
+void run_green_route(const GroundCase& c, const GroundSetup& s);
+
+}  // namespace roadvib::stages

@@ -1,0 +1,239 @@
+// The ground stage's shared setup: option checks, the force file and its window, the box around the load
+// path, the resolution and damping report, the memory check, and resolution.txt, case.toml and run.json.
+#include "ground_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <limits>
+
+#include "roadvib/common/error.hpp"
+#include "roadvib/ground/layer_text.hpp"
+#include "roadvib/ground/resolution.hpp"
+#include "roadvib/sem/box_memory.hpp"
+#include "roadvib/sem/box_resolution.hpp"
+
+namespace roadvib::stages {
+
+namespace {
+
+/// The largest damping ratio of the model's regions at f (Material::damping_ratio, paper eq. 2).
+double max_damping_ratio(const sem::ElasticBox& box, double f_hz) {
+  double xi = 0;
+  for (const auto& m : box.regions()) xi = std::max(xi, m.damping_ratio(f_hz));
+  return xi;
+}
+
+/// First time at which x(t) >= x (linear interpolation); the last time if never.
+double time_at(const std::vector<double>& t, const std::vector<double>& x, double target) {
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (x[i] >= target) return t[i - 1] + (t[i] - t[i - 1]) * (target - x[i - 1]) / std::max(1e-300, x[i] - x[i - 1]);
+  return t.back();
+}
+
+/// Road layers -> materials (undamped: the validation case gives no road damping).
+std::vector<ground::Layer> road_materials(const std::vector<LayerSpec>& layers) {
+  std::vector<ground::Layer> out;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto& L = layers[i];
+    out.push_back({L.thickness_m, fem::Material::from_moduli(L.name, L.young_modulus(), L.poisson_ratio(), L.rho_kg_m3, 0.0,
+                                                            fmt::format("--road layer {}", i + 1))});
+  }
+  return out;
+}
+
+/// The loads line's wheels: "4 wheels (the file's per-wheel columns) at y = 1, -1, 1, -1 m" or "2 axles as 4
+/// wheels at y = -1, 1, -1, 1 m (track 2 m)"; a wheel whose y varies over the run shows its range LO..HI.
+std::string wheels_text(const sem::WheelForces& f, const std::vector<std::pair<double, double>>& y) {
+  std::string ys;
+  for (const auto& [lo, hi] : y)
+    ys += (ys.empty() ? "" : ", ") + (lo == hi ? fmt::format("{:g}", lo) : fmt::format("{:g}..{:g}", lo, hi));
+  if (f.per_wheel) return fmt::format("{} wheels (the file's per-wheel columns) at y = {} m", f.n_wheels(), ys);
+  return fmt::format("{} axles as {} wheels at y = {} m (track {:g} m)", f.n_wheels() / 2, f.n_wheels(), ys,
+                     f.track_width_m);
+}
+
+}  // namespace
+
+std::vector<ground::Layer> soil_materials(const std::vector<LayerSpec>& layers, double f_eta) {
+  std::vector<ground::Layer> out;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto& L = layers[i];
+    const std::string item = fmt::format("--soil layer {}", i + 1);
+    require(L.eta >= 0, item, "the loss factor must not be negative");
+    out.push_back({L.thickness_m,
+                   fem::Material::from_speeds(L.name, L.shear_speed(), L.compression_speed(), L.rho_kg_m3,
+                                              fem::Material::beta_from_loss_factor(L.eta, f_eta), item)});
+  }
+  return out;
+}
+
+GroundSetup prepare_ground(const GroundCase& c) {
+  GroundSetup s;
+  require(!c.forces.empty(), "--forces", "a contact_forces.csv of the vehicle step is required");
+  require(!c.out.empty(), "--out", "an output directory is required");
+  require(c.mesh.empty(), "--mesh",
+          "reading mesh_ground's tetrahedral mesh is not supported by the spectral-element ground model (it builds its "
+          "own box from --soil, --road and the resolution target); leave --mesh out");
+  require(c.output_dt >= 0, "--output-dt-s", "must not be negative");
+  // The box and the resolution target, checked here under the options' names before any work.
+  auto got = [](double v) { return fmt::format(", got {:g}", v); };
+  require(c.fmax > 0, "--fmax-hz", "must be > 0" + got(c.fmax));
+  require(c.ppw > 0, "--points-per-wavelength", "must be > 0" + got(c.ppw));
+  require(c.order >= 1 && c.order <= 8, "--order", "must be 1..8" + got(c.order));
+  require(c.size >= 0, "--size-m", "must not be negative (0: from the resolution target)" + got(c.size));
+  require(c.dt >= 0, "--dt-s", "must not be negative (0: 0.9 of the stable step)" + got(c.dt));
+  require(c.depth > 0, "--depth-m", "must be > 0" + got(c.depth));
+  require(c.margin >= 0, "--margin-m", "must not be negative" + got(c.margin));
+  require(c.y_margin >= 0, "--y-margin-m", "must not be negative" + got(c.y_margin));
+  require(c.road_width > 0, "--road-width-m", "must be > 0" + got(c.road_width));
+  require(c.patch_l > 0, "--patch-length-m", "must be > 0" + got(c.patch_l));
+  require(c.patch_w > 0, "--patch-width-m", "must be > 0" + got(c.patch_w));
+  require(c.ramp >= 0, "--ramp-s", "must not be negative" + got(c.ramp));
+  require(c.t_start >= 0, "--t-start-s", "must not be negative (0: automatic)" + got(c.t_start));
+  require(c.eta_f > 0, "--eta-frequency-hz", "must be > 0" + got(c.eta_f));
+  s.load_part = sem::parse_load_part(c.load);
+  s.forces = sem::read_wheel_forces(c.forces, c.track.value_or(kDefaultTrackWidth_m));
+  const auto& forces = s.forces;
+  if (forces.per_wheel && c.track)
+    throw InputError("--track-width-m",
+                     fmt::format("{} has per-wheel columns: its y_wheel{{j}}_m give each wheel's lateral position, so a "
+                                 "track width does not apply (it is used for per-axle files only); leave "
+                                 "--track-width-m out",
+                                 c.forces));
+  s.distances_m = parse_distances(c.receivers, "--receivers-m");
+  const auto& dist = s.distances_m;
+  const double rmax = *std::max_element(dist.begin(), dist.end());
+  const double rmin = *std::min_element(dist.begin(), dist.end());
+  // Time window in the force file's time (wheels are numbered front to rear).
+  const auto& front = forces.wheels.front();
+  const auto& rear = forces.wheels.back();
+  const double t0 = c.t_start > 0 ? c.t_start : std::max(forces.t_s.front(), time_at(forces.t_s, front.x_m, -c.lead_m - c.x_shift));
+  require(c.duration >= 0, "--duration-s", fmt::format("must not be negative (0: automatic), got {:g} s", c.duration));
+  const double dur = c.duration > 0 ? c.duration : time_at(forces.t_s, rear.x_m, 3.0 - c.x_shift) + 0.5 - t0;
+  require(dur > 0, "--duration-s", "the run would have no length");
+  s.t0_s = t0, s.duration_s = dur;
+  // Box around the load path and the receivers; each wheel's y range over the run.
+  double xlo = 1e300, xhi = -1e300;
+  s.wheel_y_m.assign(forces.n_wheels(), {1e300, -1e300});
+  auto& wheel_y = s.wheel_y_m;
+  for (std::size_t j = 0; j < forces.n_wheels(); ++j) {
+    const auto& w = forces.wheels[j];
+    for (std::size_t i = 0; i < forces.t_s.size(); ++i)
+      if (forces.t_s[i] >= t0 - 1e-9 && forces.t_s[i] <= t0 + dur + 1e-9) {
+        xlo = std::min(xlo, w.x_m[i] + c.x_shift), xhi = std::max(xhi, w.x_m[i] + c.x_shift);
+        wheel_y[j].first = std::min(wheel_y[j].first, w.y_m[i]), wheel_y[j].second = std::max(wheel_y[j].second, w.y_m[i]);
+      }
+  }
+  require(xlo <= xhi, "--forces", fmt::format("{}: no samples between t = {:g} and {:g} s", c.forces, t0, t0 + dur));
+  s.x_lo_m = xlo, s.x_hi_m = xhi;
+  double ywlo = 1e300, ywhi = -1e300;
+  for (const auto& [lo, hi] : wheel_y) ywlo = std::min(ywlo, lo), ywhi = std::max(ywhi, hi);
+  sem::GroundModelSpec& ms = s.model;
+  ms.soil = soil_materials(c.soil, c.eta_f);
+  ms.road = road_materials(c.road);
+  ms.road_width_m = c.road_width, ms.road_axis_y_m = c.road_axis;
+  ms.x_min_m = std::min(xlo, c.receiver_x) - c.margin, ms.x_max_m = std::max(xhi, c.receiver_x) + c.margin;
+  // y: the receivers on both sides (receiver at y = -d), the wheels' patches (a patch width beyond the
+  // wheels' centres) and the road strip, each with the margin. Without a road, symmetric wheels and
+  // receivers give a box symmetric about the centre line y = 0.
+  const bool road = !ms.road.empty();
+  const double inf = std::numeric_limits<double>::infinity();
+  ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - c.y_margin;
+  ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + c.y_margin;
+  // The absorbing layer lies outside the margins: each absorbing face moves out by its thickness.
+  double cs_min = std::numeric_limits<double>::infinity();
+  for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+  const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
+  require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
+  require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
+  ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;
+  ms.absorbing_layer_m = layer, ms.absorbing_amplitude = c.absorbing_amplitude, ms.absorbing_growth = c.absorbing_growth;
+  ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
+  ms.x_breaks_m = {c.receiver_x};
+  require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
+          "expected band-limited or kelvin-voigt, got '" + c.damping + "'");
+  require(c.cutoff >= 0, "--damping-cutoff-hz", "must not be negative");
+  const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
+  require(fc == 0 || fc >= 2 * c.fmax, "--damping-cutoff-hz",
+          fmt::format("{:g} Hz is too close to f_max = {:g} Hz (the damping would differ from the paper's inside the "
+                      "band): use at least 2 f_max", fc, c.fmax));
+  s.damping_cutoff_hz = fc;
+  s.wheels = wheels_text(forces, wheel_y);
+  return s;
+}
+
+ModelReport report_model(const GroundCase& c, const sem::GroundModel& model, const sem::GroundSteps& steps,
+                         std::size_t n_steps, std::size_t n_receivers) {
+  ModelReport out;
+  const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
+  const auto report = sem::box_resolution(model.box, c.fmax, c.eta_f, steps.dt_s,
+                                          steps.fine_element.empty() ? nullptr : &steps.fine_element, steps.substeps);
+  out.resolution = ground::format_resolution(report);
+  out.warnings = ground::resolution_warnings(report);
+  for (const auto& l : out.resolution) std::printf("%s\n", l.c_str());
+  if (fc > 0) {
+    // Loss tangent and modulus of the band-limited model against Kelvin-Voigt (ExplicitStepper's header):
+    // M* = M (1 + i w beta / (1 + i w tau)); damping lower by 1 - 1 / (1 + (w tau)^2 + beta w^2 tau), speed
+    // higher by ~ beta w^2 tau / (2 (1 + (w tau)^2)).
+    auto lower = [&](double f) {
+      const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
+      return 100 * (1 - 1 / (1 + wt * wt + bw * wt));
+    };
+    auto faster = [&](double f) {
+      const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
+      return 50 * bw * wt / (1 + wt * wt);
+    };
+    std::printf("  damping model: band-limited at %g Hz (the paper's Kelvin-Voigt below it; damping %.2f %% lower and waves "
+                "%.2f %% faster than the paper's at %g Hz, %.1f %% and %.2f %% at f_max)\n",
+                fc, lower(c.eta_f), faster(c.eta_f), c.eta_f, lower(c.fmax), faster(c.fmax));
+  } else {
+    std::printf("  damping model: Kelvin-Voigt (the paper's beta K at every frequency)\n");
+  }
+  // Memory before the stepper allocates: refused, with the figures, when it would not fit.
+  const auto memory = sem::estimate_box_memory(model.box.grid().n_nodes(), n_steps, n_receivers,
+                                               steps.damping_tau_s > 0, !steps.fine_element.empty());
+  std::printf("%s\n", sem::format_memory_estimate(memory).c_str());
+  sem::require_memory(memory, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");
+  for (const auto& w : out.warnings) std::printf("warning: %s\n", w.c_str());
+  std::fflush(stdout);
+  return out;
+}
+
+void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, const ModelReport& report,
+                     const nlohmann::json& extra) {
+  {
+    std::ofstream f(dir.file("resolution.txt"));
+    for (const auto& l : report.resolution) f << l << "\n";
+    for (const auto& w : report.warnings) f << "warning: " << w << "\n";
+  }
+  {
+    // A per-axle file ran with the track width it was split over (written out, as every default is).
+    GroundCase resolved = c;
+    if (!s.forces.per_wheel) resolved.track = s.forces.track_width_m;
+    std::ofstream f(dir.file("case.toml"));
+    f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n"
+      << "# loads: " << s.wheels << "\n"
+      << resolved_case_toml("ground_response", "ground", ground_schema, resolved);
+  }
+  nlohmann::json j;
+  j["representative_data"] = true;
+  j["load"] = sem::to_string(s.load_part);
+  j["wheel_columns"] = s.forces.per_wheel;  // false: per-axle columns, two wheels per axle at -+track/2
+  j["track_width_m"] = s.forces.per_wheel ? nlohmann::json(nullptr) : nlohmann::json(s.forces.track_width_m);
+  j["wheels"] = nlohmann::json::array();
+  for (std::size_t w = 0; w < s.forces.n_wheels(); ++w) {
+    nlohmann::json jw = {{"y_min_m", s.wheel_y_m[w].first}, {"y_max_m", s.wheel_y_m[w].second}};
+    if (s.forces.per_wheel) jw["wheel"] = w + 1; else jw["axle"] = s.forces.wheels[w].axle;
+    j["wheels"].push_back(jw);
+  }
+  j["t_begin_s"] = s.t0_s, j["duration_s"] = s.duration_s;
+  j["damping_model"] = s.damping_cutoff_hz > 0 ? "band-limited" : "kelvin-voigt", j["damping_cutoff_hz"] = s.damping_cutoff_hz;
+  j["fmax_hz"] = c.fmax, j["warnings"] = report.warnings;
+  j.update(extra);
+  std::ofstream(dir.file("run.json")) << j.dump(2) << "\n";
+}
+
+}  // namespace roadvib::stages

@@ -1,0 +1,107 @@
+// The Green's functions' cache and the route's bad input: a second run reuses the cached tracks (same
+// receivers.csv, nothing computed); a file of another soil under the entry's name is refused by its hash
+// and recomputed, not used; green_compute = never names the missing track and the tracks that are there; a
+// wheel off every stored track names the wheel and the tracks; an unknown method is refused.
+#include "green_cases.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "../support/input_errors.hpp"
+#include "roadvib/common/error.hpp"
+#include "roadvib/green/convolution.hpp"
+#include "roadvib/green/green_cache.hpp"
+
+using namespace roadvib;
+using namespace roadvib::test;
+
+namespace {
+
+nlohmann::json run_json(const stages::GroundCase& c, const std::string& method) {
+  std::ifstream in(fs::path(c.out + "_" + method) / "run.json");
+  return nlohmann::json::parse(in);
+}
+
+/// A quick case: one axle pair only, no road, a short window.
+stages::GroundCase quick_case(const std::string& out, const std::string& cache) {
+  auto c = small_green_case(write_two_axle_forces("cache_" + out + ".csv", 30 / 3.6, 3.0), out, false);
+  c.receivers = "4,10";
+  c.load = "dynamic";
+  c.green_cache = (green_work_dir() / cache).string();
+  return c;
+}
+
+}  // namespace
+
+TEST(GreenCache, SecondRunReusesTheTracksAndGivesTheSameReceivers) {
+  auto c = quick_case("reuse1", "cache_reuse");
+  const Table first = run_stage(c, "green");
+  const auto j1 = run_json(c, "green");
+  ASSERT_EQ(j1["green"]["tracks"].size(), 2u);
+  for (const auto& t : j1["green"]["tracks"]) EXPECT_TRUE(t["computed"].get<bool>());
+  c.out = (green_work_dir() / "reuse2").string();
+  const Table second = run_stage(c, "green");
+  const auto j2 = run_json(c, "green");
+  for (const auto& t : j2["green"]["tracks"]) EXPECT_FALSE(t["computed"].get<bool>()) << t.dump();
+  ASSERT_EQ(first.data.size(), second.data.size());
+  for (std::size_t q = 0; q < first.data.size(); ++q) EXPECT_EQ(first.data[q], second.data[q]) << first.columns[q];
+}
+
+TEST(GreenCache, AFileOfAnotherSoilUnderTheEntrysNameIsRefusedNotUsed) {
+  // Fill a cache with a softer soil's functions, then put them under the names of this soil's entries.
+  auto soft = quick_case("soft", "cache_foreign");
+  // Another soil on the same mesh: a denser top layer at the same wave speeds.
+  soft.soil = stages::parse_soil_layers("1.5,130,260,1700,0.06;2.5,180,360,1850,0.06;inf,250,500,1900,0.04", "soil");
+  (void)run_stage(soft, "green");
+  auto c = quick_case("foreign", "cache_foreign");
+  auto fresh = quick_case("fresh", "cache_fresh");
+  const Table reference = run_stage(fresh, "green");
+  const auto jf = run_json(fresh, "green");
+  const auto js = run_json(soft, "green");
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto theirs = fs::path(js["green"]["tracks"][k]["file"].get<std::string>());
+    const auto ours = fs::path(c.green_cache) / fs::path(jf["green"]["tracks"][k]["file"].get<std::string>()).filename();
+    fs::copy_file(theirs, ours, fs::copy_options::overwrite_existing);
+  }
+  const Table got = run_stage(c, "green");
+  const auto jc = run_json(c, "green");
+  for (const auto& t : jc["green"]["tracks"]) EXPECT_TRUE(t["computed"].get<bool>()) << "refused, so recomputed";
+  ASSERT_EQ(got.data.size(), reference.data.size());
+  for (std::size_t q = 0; q < got.data.size(); ++q) EXPECT_EQ(got.data[q], reference.data[q]) << got.columns[q];
+  const auto look = green::look_up(fs::path(soft.green_cache), "another key", 0, 0);
+  EXPECT_EQ(look.state, green::CacheLookup::State::missing);
+}
+
+TEST(GreenCache, NeverComputeNamesTheMissingTrackAndTheTracksThere) {
+  auto c = quick_case("never", "cache_never");
+  c.green_compute = "never";
+  c.method = "green";
+  c.out += "_green";
+  const auto e = input_error([&] { stages::run_ground_stage(c); });
+  EXPECT_EQ(e.item(), "--green-compute");
+  EXPECT_NE(std::string(e.what()).find("track y = -1 m"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("tracks of this ground there: none"), std::string::npos) << e.what();
+  EXPECT_FALSE(fs::exists(c.out)) << "nothing written";
+}
+
+TEST(GreenCache, AWheelOffTheStoredTracksNamesTheWheelAndTheTracks) {
+  sem::WheelForces f;
+  f.source = "forces.csv", f.per_wheel = true, f.t_s = {0, 1};
+  for (double y : {1.0, 0.5}) {
+    sem::WheelForceHistory w;
+    w.x_m = {0, 1}, w.y_m = {y, y}, w.F_N = w.F_static_N = {1, 1}, w.F_dynamic_N = {0, 0};
+    f.wheels.push_back(w);
+  }
+  green::ConvolutionCase cc;
+  cc.t_begin_s = 0, cc.duration_s = 1;
+  const auto e = input_error([&] { (void)green::assign_tracks(f, {-1.0, 1.0}, cc); });
+  EXPECT_EQ(e.item(), "--forces y_wheel2_m");
+  EXPECT_NE(std::string(e.what()).find("wheel 2 runs at y = 0.5 m"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("y = -1, 1 m"), std::string::npos) << e.what();
+}
+
+TEST(GreenCache, UnknownMethodIsRefused) {
+  auto c = quick_case("method", "cache_method");
+  c.method = "fast";
+  const auto e = input_error([&] { stages::run_ground_stage(c); });
+  EXPECT_EQ(e.item(), "--method");
+}
