@@ -111,10 +111,24 @@ TEST(Interrupt, StagingFoldersOfDeadRunsAreRemovedLiveOnesKept) {
 
 #ifdef ROADVIB_EXE_validation
 TEST(Interrupt, ValidationStoppedInItsGroundStageLeavesNoProcessAndNoFolder) {
-  // The vehicle stage takes under a second; three seconds in, the ground stage is stepping.
-  const auto o = interrupt_program(ROADVIB_EXE_validation, {}, SIGTERM, 3000);
+  // The vehicle stage takes under a second; three seconds in, the moving-load run is stepping.
+  const auto o = interrupt_program(ROADVIB_EXE_validation, {"--direct"}, SIGTERM, 3000);
   EXPECT_EQ(o.exit_code, 128 + SIGTERM) << o.stderr_text;
   EXPECT_NE(o.stderr_text.find("ground_response ... interrupted"), std::string::npos) << o.stderr_text;
   EXPECT_FALSE(o.out_exists);  // the run's own folder, created by it, goes with it
+}
+
+TEST(Interrupt, ValidationStoppedInAnImpulseRunLeavesNoCacheFile) {
+  // An empty cache: three seconds in, the first wheel track's impulse run is stepping (the quick case's take
+  // about ten seconds each); nothing of it may be left in the cache.
+  const fs::path cache = fs::temp_directory_path() / ("roadvib_interrupt_cache_" + std::to_string(::getpid()));
+  fs::remove_all(cache);
+  const auto o = interrupt_program(ROADVIB_EXE_validation, {"--green-cache", cache.string()}, SIGTERM, 3000);
+  EXPECT_EQ(o.exit_code, 128 + SIGTERM) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("ground_response ... interrupted"), std::string::npos) << o.stderr_text;
+  EXPECT_FALSE(o.out_exists);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(cache, ec)) ADD_FAILURE() << "left in the cache: " << e.path();
+  fs::remove_all(cache);
 }
 #endif
