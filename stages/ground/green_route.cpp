@@ -109,11 +109,8 @@ void run_green_route(const GroundCase& c, const GroundSetup& s) {
   std::sort(tracks.begin(), tracks.end());
   (void)green::assign_tracks(forces, tracks, cc);
   // How far along x the functions must reach: the farthest wheel from the receiver line during the run.
-  double needed = 0;
-  for (const auto& w : forces.wheels)
-    for (std::size_t i = 0; i < forces.t_s.size(); ++i)
-      if (forces.t_s[i] >= s.t0_s - 1e-9 && forces.t_s[i] <= s.t0_s + s.duration_s + 1e-9)
-        needed = std::max(needed, std::abs(c.receiver_x - (w.x_m[i] + c.x_shift)));
+  // (the wheels' x range over the run's samples is the setup's, box frame).
+  const double needed = std::max(std::abs(c.receiver_x - s.x_lo_m), std::abs(c.receiver_x - s.x_hi_m));
   const double x_max = c.green_x_max > 0 ? c.green_x_max : std::max(2.0, 2 * std::ceil(needed / 2 + 1e-9));
   require(x_max >= needed - 1e-9, "--green-x-max-m",
           fmt::format("{:g} m is shorter than this run needs: a wheel comes {:g} m from the receiver line", x_max, needed));

@@ -204,7 +204,7 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   static const char* suffix[kGreenComponents] = {"ux_m", "uy_m", "uz_m", "vx_m_s", "vy_m_s", "vz_m_s", "ax_m_s2", "ay_m_s2", "az_m_s2"};
   std::vector<std::vector<double>> columns(nr * kGreenComponents);
   Progress progress("green: convolution", true);
-  std::vector<std::complex<double>> U(nf), G(nf);
+  std::vector<std::complex<double>> U(nf);
   for (std::size_t r = 0; r < nr; ++r) {
     for (std::size_t comp = 0; comp < kGreenComponents; ++comp) {
       std::fill(U.begin(), U.end(), 0.0);
