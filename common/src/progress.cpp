@@ -25,7 +25,7 @@ void Progress::update(double fraction) {
   if (std::chrono::duration<double>(now - last_).count() < (tty ? 0.25 : 5.0)) return;
   last_ = now;
   double el = elapsed_s();
-  double rem = fraction > 1e-9 ? el * (1.0 - fraction) / fraction : 0.0;
+  double rem = fraction - f0_ > 1e-9 ? el * (1.0 - fraction) / (fraction - f0_) : 0.0;
   std::fprintf(stderr, "%s%s %5.1f %%  elapsed %.1f s  remaining %.1f s%s", tty ? "\r" : "", label_.c_str(),
                100.0 * fraction, el, rem, tty ? "   " : "\n");
   std::fflush(stderr);

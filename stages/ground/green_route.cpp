@@ -2,6 +2,8 @@
 // the convolution and the run's files (see the header).
 #include "green_route.hpp"
 
+#include "ground_checkpoint.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -87,7 +89,7 @@ std::string tracks_in_cache(const fs::path& dir, const std::string& key) {
 
 }  // namespace
 
-void run_green_route(const GroundCase& c, const GroundSetup& s) {
+void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& checkpoints) {
   require(c.green_compute == "missing" || c.green_compute == "never" || c.green_compute == "always", "--green-compute",
           "expected missing, never or always, got '" + c.green_compute + "'");
   require(c.green_x_max >= 0, "--green-x-max-m", fmt::format("must not be negative (0: automatic), got {:g}", c.green_x_max));
@@ -194,11 +196,14 @@ void run_green_route(const GroundCase& c, const GroundSetup& s) {
       run.run.steps = steps, run.run.dt_s = dt, run.run.local_time_stepping = c.lts;
       run.run.damping_cutoff_hz = s.damping_cutoff_hz;
       run.run.label = fmt::format("green: track y = {:g} m", e.y);
+      run.run.checkpoint = track_checkpoint(c, checkpoints, e.key,
+                                            fmt::format("x_max_m = {:.17g}\nduration_s = {:.17g}\n", x_max, duration));
       std::fflush(stdout);
       auto g = green::run_track_green(model, run, std::cout);
       g.key_text = e.key, g.key_hash = green::key_hash(e.key);
       green::write_track_green(e.lookup.file, g);
       std::printf("wrote %s\n", e.lookup.file.string().c_str());
+      finish_checkpoint(run.run.checkpoint);
       stored.push_back(std::move(g));
     }
     const double secs = sw.seconds();

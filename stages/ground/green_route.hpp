@@ -9,6 +9,8 @@
 // 1.5 f_max (green/pulse.hpp): the result is the moving-load run's with the forces low-passed so.
 #pragma once
 
+#include <filesystem>
+
 #include "ground_setup.hpp"
 
 namespace roadvib::stages {
@@ -19,7 +21,9 @@ inline constexpr double kGreenStopOverFmax = 1.5;
 inline constexpr double kGreenSettle_s = 1.0;
 
 /// Writes receivers.csv, resolution.txt (of the impulse runs' model), case.toml and run.json into c.out,
-/// as run_ground_stage does, from the Green's functions of every wheel track of the force file.
-void run_green_route(const GroundCase& c, const GroundSetup& s);
+/// as run_ground_stage does, from the Green's functions of every wheel track of the force file. The impulse
+/// runs checkpoint into `checkpoints` (empty: none; ground_checkpoint.hpp); a track's checkpoint is removed
+/// once its functions are in the cache.
+void run_green_route(const GroundCase& c, const GroundSetup& s, const std::filesystem::path& checkpoints);
 
 }  // namespace roadvib::stages

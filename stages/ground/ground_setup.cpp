@@ -213,6 +213,7 @@ void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, 
     // A per-axle file ran with the track width it was split over (written out, as every default is).
     GroundCase resolved = c;
     if (!s.forces.per_wheel) resolved.track = s.forces.track_width_m;
+    resolved.checkpoint_every = 0, resolved.resume.clear(), resolved.checkpoint_dir.clear();  // how it ran, not what
     std::ofstream f(dir.file("case.toml"));
     f << "# ground_response " << ROADVIB_VERSION << ": resolved options of this run\n"
       << "# loads: " << s.wheels << "\n"

@@ -3,6 +3,7 @@
 // the Green's-function route: green_route.cpp).
 #include "ground_stage.hpp"
 
+#include "ground_checkpoint.hpp"
 #include "ground_setup.hpp"
 #include "green_route.hpp"
 
@@ -17,6 +18,7 @@
 
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/interrupt.hpp"
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/resolution.hpp"
@@ -91,6 +93,13 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("green_duration_s", c.green_duration,
         "length of the Green's functions after the impulse, s (0: the slowest surface wave's travel to the farthest "
         "recorded point + 1 s)");
+  s.add("checkpoint_every_s", c.checkpoint_every,
+        "wall-clock seconds between checkpoints of the ground run (0: none); they go to OUT.checkpoint (or "
+        "--checkpoint-dir), are kept when the run is interrupted and removed when it succeeds", "-");
+  s.add("resume", c.resume,
+        "checkpoint folder of an interrupted run of the same case: the run continues where it stopped (same "
+        "receivers.csv as an uninterrupted run)", "-");
+  s.add("checkpoint_dir", c.checkpoint_dir, "folder of the checkpoints (empty: OUT.checkpoint beside --out)", "-");
   s.add("damping_cutoff_hz", c.cutoff, "cut-off of the band-limited damping, Hz (0: 8 x f_max)");
   s.add("local_time_stepping", c.lts,
            "substeps for the road's stiff elements (Diaz and Grote 2009); off: the whole model at the asphalt's step");
@@ -123,12 +132,35 @@ void ground_schema(Schema& s, GroundCase& c) {
              [&c] { return road_layers_text(c.road); }, "road.layers");
 }
 
+namespace {
+
+void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::filesystem::path& checkpoints);
+
+}  // namespace
+
 void run_ground_stage(const GroundCase& c) {
   require(c.method == "direct" || c.method == "green", "--method",
           "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
           "tracks), got '" + c.method + "'");
+  const std::filesystem::path checkpoints = checkpoint_folder(c);
   const GroundSetup s = prepare_ground(c);
-  if (c.method == "green") return run_green_route(c, s);
+  try {
+    if (c.method == "green")
+      run_green_route(c, s, checkpoints);
+    else
+      run_direct_route(c, s, checkpoints);
+  } catch (const Interrupted&) {
+    std::error_code ec;
+    if (!checkpoints.empty() && std::filesystem::exists(checkpoints, ec))
+      std::fprintf(stderr, "ground_response: the checkpoint is kept in %s: resume with the same options and --resume %s\n",
+                   checkpoints.c_str(), checkpoints.c_str());
+    throw;
+  }
+}
+
+namespace {
+
+void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::filesystem::path& checkpoints) {
   const auto& forces = s.forces;
   const auto& ms = s.model;
   const double t0 = s.t0_s, dur = s.duration_s;
@@ -161,6 +193,7 @@ void run_ground_stage(const GroundCase& c) {
   const auto report =
       report_model(c, model, gc.steps, static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size());
   gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
+  gc.checkpoint = direct_checkpoint(c, checkpoints);
   std::fflush(stdout);
   auto res = sem::run_ground(model, loads, gc, std::cout, &dir);
   // receivers.csv in the force file's time, decimated to output_dt by block means (centred in each block).
@@ -185,10 +218,16 @@ void run_ground_stage(const GroundCase& c) {
   j["elements"] = res.n_elements - res.n_void, j["nodes"] = res.n_nodes, j["dofs"] = res.n_dofs, j["steps"] = res.n_steps;
   j["setup_s"] = res.setup_s, j["stepping_s"] = res.stepping_s, j["peak_memory_mb"] = res.peak_rss_mb;
   j["output_dt_s"] = double(k) * res.dt_s;
+  if (gc.checkpoint.enabled())
+    j["checkpoint"] = {{"file", gc.checkpoint.file.string()}, {"every_s", c.checkpoint_every},
+                       {"resumed_at_step", res.resumed_step}, {"written", res.checkpoints}};
   write_run_files(dir, c, s, report, j);
   dir.commit();
+  finish_checkpoint(gc.checkpoint);
   std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str(),
               gc.snapshot_every > 0 ? "surface.pvd, " : "");
 }
+
+}  // namespace
 
 }  // namespace roadvib::stages

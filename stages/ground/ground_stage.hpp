@@ -41,6 +41,13 @@ struct GroundCase {
   /// green_cache (empty: green::default_cache_dir()).
   std::string method = "direct", green_cache, green_compute = "missing";
   double green_x_max = 0, green_duration = 0;  ///< 0: automatic (green_route.hpp)
+  /// Checkpoints (ground_checkpoint.hpp): wall-clock seconds between them (0: none), the folder to resume
+  /// from, the folder to write them to (empty: OUT.checkpoint beside the output folder).
+  double checkpoint_every = 0;
+  std::string resume, checkpoint_dir;
+  /// Not a key: with resume, a folder holding only other runs' checkpoints is an error (false in a job of
+  /// several runs, whose finished runs have removed theirs).
+  bool resume_strict = true;
 };
 
 /// Binds every key of the ground stage to `c`.

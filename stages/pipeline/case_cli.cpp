@@ -3,11 +3,14 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 
 #include "roadvib/common/error.hpp"
 #include "stage_cases.hpp"
 
 namespace roadvib::pipeline {
+
+namespace fs = std::filesystem;
 
 CaseCli::CaseCli(CLI::App& app) {
   app.add_option("--case", case_file, "whole-run TOML case file (examples/cases/*.toml); the command line overrides it");
@@ -36,6 +39,12 @@ CaseCli::CaseCli(CLI::App& app) {
   app.add_option("--set", sets_, "any case key SECTION.KEY=VALUE, e.g. --set ground.depth_m=12 (repeatable)");
   app.add_option("--ground-option", ground_extra_,
                  "any ground_response option, e.g. --ground-option=--depth-m=12 (repeatable)");
+  app.add_option("--checkpoint-every-s", checkpoint_every_s,
+                 "wall-clock seconds between checkpoints of the ground runs (kept in OUT.checkpoint when the run is "
+                 "interrupted, removed when it succeeds)");
+  app.add_option("--resume", resume,
+                 "checkpoint folder (OUT.checkpoint) of an interrupted run of the same command: its ground runs continue "
+                 "where they stopped");
   app.add_flag("--direct", direct, "the moving-load ground run instead of the Green's functions' convolution");
   app.add_flag("--full", full, "the paper's ground resolution (50 Hz): long");
   app.add_flag("--dry-run", dry_run, "print the stage command lines and exit (nothing is run or written)");
@@ -71,6 +80,14 @@ RunCase CaseCli::load() const {
     rc.parameters[name] = v, rc.parameter_origins[name] = "--param";
   }
   rc.ground_extra = ground_extra_;
+  if (checkpoint_every_s != 0 || !resume.empty()) {
+    // Beside the final output folder (the stages write into its staging folder, removed on an interrupt).
+    fs::path out = fs::path(rc.has("output.dir") ? rc.text("output.dir") : std::string()).lexically_normal();
+    if (!out.has_filename()) out = out.parent_path();
+    if (!out.empty()) rc.ground_extra.push_back("--checkpoint-dir=" + out.string() + ".checkpoint");
+    rc.ground_extra.push_back("--checkpoint-every-s=" + exact(checkpoint_every_s));
+    if (!resume.empty()) rc.ground_extra.push_back("--resume=" + resume);
+  }
   if (full && !fmax_given) rc.set("ground.fmax_hz", 50.0, "--full");
   if (direct) rc.set("ground.method", std::string("direct"), "--direct");
   return rc;

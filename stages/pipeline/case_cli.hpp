@@ -20,6 +20,10 @@ class CaseCli {
   RunCase load() const;
   bool full = false, dry_run = false, direct = false;
   std::string case_file;
+  /// Checkpoints of the ground runs (ground_response's --checkpoint-every-s, --resume): kept in
+  /// OUT.checkpoint beside the output folder.
+  double checkpoint_every_s = 0;
+  std::string resume;
 
  private:
   struct Override {

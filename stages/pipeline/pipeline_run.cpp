@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/interrupt.hpp"
 #include "roadvib/post/din4150.hpp"
 
 namespace roadvib::pipeline {
@@ -79,7 +80,17 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
     res.stages.push_back(r);
   };
   if (c.run_vehicle) stage("truck_over_bump", [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
-  stage("ground_response", [&] { stages::run_ground_stage(c.ground); });
+  try {
+    stage("ground_response", [&] { stages::run_ground_stage(c.ground); });
+  } catch (const Interrupted&) {
+    const fs::path kept = c.ground.resume.empty() ? c.ground.checkpoint_dir : c.ground.resume;
+    std::error_code ec;
+    if (!kept.empty() && fs::exists(kept, ec))
+      std::printf("the ground run's checkpoint is kept in %s: resume with the same command and --resume %s\n",
+                  kept.c_str(), kept.c_str());
+    std::fflush(stdout);
+    throw;
+  }
   stage("postprocess", [&] { stages::run_post_stage(c.post); });
 
   read_ppv(dirs.post / "ppv.csv", res);

@@ -72,6 +72,7 @@ std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs
   c->run_vehicle = !rc.has("vehicle.contact_forces_csv");
   c->forces_csv = c->run_vehicle ? dirs.vehicle / "contact_forces.csv" : case_path(rc, "vehicle.contact_forces_csv");
   c->ground.forces = c->forces_csv.string();
+  c->ground.resume_strict = false;  // the job's finished runs have removed their checkpoints
   c->ground.out = dirs.ground.string();
   c->post.receivers = (dirs.ground / "receivers.csv").string();
   c->post.out = dirs.post.string();

@@ -6,6 +6,7 @@
 // and close to it from below; (4) motion that is no longer finite stops the run with the time and the step.
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <limits>
 #include <string>
@@ -113,20 +114,45 @@ TEST(SemStepping, StableLimitIsEstimatedAndEnforced) {
   EXPECT_GT(run(1.05 * 2 / std::sqrt(l600), l600 / 1.3), 1.0);
 }
 
-TEST(SemStepping, NonFiniteMotionStopsTheRunNamingTimeAndStep) {
+TEST(SemStepping, NonFiniteLoadStopsTheRunAtItsStepNamingTheNode) {
   const auto box = quarter_box(8, 2, Face::absorbing, 2);
   ExplicitStepper s(box, 0.9 * stable_step_s(box, 1.05 * max_eigenvalue(box)));
   // A finite run is not disturbed by the check.
-  for (std::size_t n = 0; n < 2 * ExplicitStepper::kFiniteCheckEvery; ++n) s.step({{origin_dof_z(box), 1.0}});
-  // A non-finite force (as an unstable step would make) is caught within kFiniteCheckEvery steps.
+  for (int n = 0; n < 128; ++n) s.step({{origin_dof_z(box), 1.0}});
+  // A load that is not finite stops the run at the step it is applied, naming the load and its node.
   std::string message;
   try {
-    for (std::size_t n = 0; n < ExplicitStepper::kFiniteCheckEvery; ++n)
-      s.step({{origin_dof_z(box), std::numeric_limits<double>::quiet_NaN()}});
+    for (int n = 0; n < 10; ++n) s.step({{origin_dof_z(box), std::numeric_limits<double>::quiet_NaN()}});
   } catch (const std::runtime_error& e) {
     message = e.what();
   }
   EXPECT_NE(message.find("non-finite"), std::string::npos) << message;
+  EXPECT_NE(message.find("step 129"), std::string::npos) << message;
+  EXPECT_NE(message.find("the load on the node at x = 0.000, y = 0.000, z = 0.000 m, z direction"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("force file"), std::string::npos) << message;
+}
+
+TEST(SemStepping, UnstableStepStopsTheRunAtTheFirstNonFiniteStep) {
+  const auto box = quarter_box(8, 2, Face::absorbing, 2);
+  const double l = max_eigenvalue(box, 600);
+  // 10 % above the critical step (accepted only because the stepper is told a smaller omega_max): the
+  // motion grows each step until it overflows; the run stops at that very step.
+  ExplicitStepper s(box, 1.1 * 2 / std::sqrt(l), l / 1.5);
+  std::string message;
+  std::size_t steps = 0, last_finite = 0;
+  try {
+    for (; steps < 100000; ++steps) {
+      s.step({{origin_dof_z(box), steps < 5 ? -100.0 : 0.0}});
+      last_finite = steps + 1;
+    }
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "the unstable run did not stop";
+  // Every step before the one reported had a finite motion: the check caught the first one.
+  EXPECT_NE(message.find(fmt::format("(step {})", last_finite + 1)), std::string::npos) << message;
+  EXPECT_NE(message.find("unstable"), std::string::npos) << message;
   EXPECT_NE(message.find("--dt-s"), std::string::npos) << message;
-  EXPECT_NE(message.find("step 192"), std::string::npos) << message;
+  EXPECT_NE(message.find("first at the node at x = "), std::string::npos) << message;
 }

@@ -4,20 +4,16 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fmt/format.h>
-#include <sstream>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/text_key.hpp"
 #include "roadvib/green/green_store.hpp"
 
 namespace roadvib::green {
 
 namespace fs = std::filesystem;
 
-std::string key_hash(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
-}
+std::string key_hash(const std::string& text) { return text_hash(text); }
 
 fs::path default_cache_dir() {
   if (const char* d = std::getenv("ROADVIB_GREEN_CACHE"); d && *d) return d;
@@ -27,23 +23,6 @@ fs::path default_cache_dir() {
 }
 
 fs::path cache_entry(const fs::path& dir, const std::string& hash) { return dir / ("green-" + hash + ".h5"); }
-
-namespace {
-
-/// The first line where two key texts differ, for the refusal's message.
-std::string first_difference(const std::string& a, const std::string& b) {
-  std::istringstream sa(a), sb(b);
-  std::string la, lb;
-  while (true) {
-    const bool ga = bool(std::getline(sa, la)), gb = bool(std::getline(sb, lb));
-    if (!ga && !gb) return "none";
-    if (!ga) la = "(end)";
-    if (!gb) lb = "(end)";
-    if (la != lb) return fmt::format("'{}' where this run has '{}'", la, lb);
-  }
-}
-
-}  // namespace
 
 CacheLookup look_up(const fs::path& dir, const std::string& key_text, double x_max_m, double duration_s) {
   CacheLookup out;

@@ -31,6 +31,13 @@ void ReceiverRecorder::record(double t_s, const double* u, const double* v, cons
     }
 }
 
+void ReceiverRecorder::restore(std::vector<double> t_s, std::vector<std::vector<double>> data) {
+  if (data.size() != data_.size()) throw std::invalid_argument("receiver recorder: 9 series per receiver expected");
+  for (const auto& d : data)
+    if (d.size() != t_s.size()) throw std::invalid_argument("receiver recorder: every series as long as the times");
+  t_ = std::move(t_s), data_ = std::move(data);
+}
+
 Table ReceiverRecorder::table() const {
   static const char* suffix[kReceiverComponents] = {"ux_m",   "uy_m",   "uz_m",    "vx_m_s", "vy_m_s",
                                                     "vz_m_s", "ax_m_s2", "ay_m_s2", "az_m_s2"};

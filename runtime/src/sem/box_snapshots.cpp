@@ -103,6 +103,12 @@ void BoxSnapshots::record(const ExplicitStepper& s) {
   series_.add(s.t() - s.dt(), file);
 }
 
+void BoxSnapshots::resume(long calls, const std::vector<std::pair<double, std::string>>& written) {
+  calls_ = calls;
+  series_ = {};
+  for (const auto& [t, file] : written) series_.add(t, file);
+}
+
 void BoxSnapshots::finish() {
   if (series_.size() > 0) series_.write(dir_.file(name_ + ".pvd"));
 }

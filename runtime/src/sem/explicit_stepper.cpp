@@ -248,14 +248,17 @@ void ExplicitStepper::update(std::size_t n) {
   // r_ holds the forces of step n except the dashpots, which are centred (a_, b_).
   const double e = relax_;
   const bool band = tau_ > 0;
-#pragma omp parallel for schedule(static) if (n >= 100000)
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(| : bad) if (n >= 100000)
   for (std::size_t i = 0; i < n; ++i) {
     v_[i] = a_[i] * v_prev_[i] + b_[i] * r_[i];
     u_prev_[i] = u_[i];
     u_[i] += dt_ * v_[i];
     if (band) vf_[i] = e * vf_[i] + (1 - e) * v_[i];
+    bad |= !std::isfinite(v_[i]);
   }
   t_ += dt_;
+  non_finite_ = bad != 0;
 }
 
 void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_ext) {
@@ -279,19 +282,45 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
     for (std::size_t i = 0; i < n; ++i) r_[i] -= kb[i] * u_[i];
   }
   update(n);
-  if (++steps_ % kFiniteCheckEvery == 0) check_finite();
+  ++steps_;
+  if (non_finite_) report_non_finite(f_ext);
 }
 
-void ExplicitStepper::check_finite() const {
-  bool finite = true;
-  const std::size_t n = v_.size();
-#pragma omp parallel for schedule(static) reduction(&& : finite) if (n >= 100000)
-  for (std::size_t i = 0; i < n; ++i) finite = finite && std::isfinite(v_[i]);
-  if (!finite)
-    throw std::runtime_error(fmt::format(
-        "the ground motion became non-finite by t = {:.6g} s (step {}): the explicit step {:.4g} s is unstable for this "
-        "model (stable estimate {:.4g} s); give a smaller --dt-s",
-        t_, steps_, dt_, dt_stable_));
+std::string ExplicitStepper::dof_position(std::size_t dof) const {
+  const BoxGrid& g = box_.grid();
+  const std::size_t node = dof / 3, ix = node % g.nxn(), iy = (node / g.nxn()) % g.nyn(), iz = node / (g.nxn() * g.nyn());
+  const auto xs = node_coordinates(g.x_m, box_.gll()), ys = node_coordinates(g.y_m, box_.gll()),
+             zs = node_coordinates(g.z_m, box_.gll());
+  return fmt::format("node at x = {:.3f}, y = {:.3f}, z = {:.3f} m, {} direction", xs[ix], ys[iy], zs[iz], "xyz"[dof % 3]);
+}
+
+void ExplicitStepper::report_non_finite(const std::vector<std::pair<std::size_t, double>>& f_ext) const {
+  // The time and step are those of the step just taken (its loads act at t - dt).
+  for (const auto& [i, f] : f_ext)
+    if (!std::isfinite(f))
+      throw std::runtime_error(fmt::format(
+          "the ground motion became non-finite at t = {:.6g} s (step {}): the load on the {} is {} at t = {:.6g} s; "
+          "check the force file",
+          t_, steps_, dof_position(i), f, t_ - dt_));
+  std::size_t first = 0;
+  while (first < v_.size() && std::isfinite(v_[first])) ++first;
+  throw std::runtime_error(fmt::format(
+      "the ground motion became non-finite at t = {:.6g} s (step {}), first at the {}: the explicit step {:.4g} s is "
+      "unstable for this model (stable estimate {:.4g} s){}; give a smaller --dt-s",
+      t_, steps_, dof_position(first), dt_, dt_stable_,
+      p_ > 1 ? fmt::format(", the road's elements taking {} substeps", p_) : std::string()));
+}
+
+void ExplicitStepper::write_state(CheckpointWriter& w) const {
+  w.put(t_), w.put(std::uint64_t(steps_));
+  w.put(std::span<const double>(u_)), w.put(std::span<const double>(u_prev_));
+  w.put(std::span<const double>(v_)), w.put(std::span<const double>(v_prev_));
+  w.put(std::span<const double>(vf_));
+}
+
+void ExplicitStepper::read_state(CheckpointReader& r) {
+  t_ = r.get_double(), steps_ = std::size_t(r.get_u64());
+  r.get_into(u_), r.get_into(u_prev_), r.get_into(v_), r.get_into(v_prev_), r.get_into(vf_);
 }
 
 double ExplicitStepper::energy_j() const {

@@ -2,13 +2,17 @@
 #include "roadvib/sem/ground_run.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 #include <numbers>
 #include <optional>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/interrupt.hpp"
+#include "roadvib/common/text_key.hpp"
 #include "roadvib/common/progress.hpp"
 #include "roadvib/common/resources.hpp"
 #include "roadvib/sem/box_snapshots.hpp"
@@ -32,6 +36,113 @@ GroundSteps plan_ground_steps(const GroundModel& model, double dt_s, bool local_
     st.dt_s = dt_s > 0 ? dt_s : 0.9 * st.stable_dt_s;
   }
   return st;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Where a checkpoint keeps the snapshot files written up to it: FILE.snapshots/ (hard links where the file
+/// system allows, so that keeping them costs no copy).
+fs::path snapshot_store(const fs::path& file) {
+  fs::path p = file;
+  p += ".snapshots";
+  return p;
+}
+
+void link_or_copy(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (fs::exists(to, ec)) return;
+  fs::create_directories(to.parent_path(), ec);
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+/// What the stepping loop carries besides the stepper: the next step, the records, the open block of the
+/// block means, the snapshots written.
+struct LoopState {
+  std::size_t next_step = 0;
+  std::vector<double> block_sum;
+  double block_t = 0;
+};
+
+void write_checkpoint(const CheckpointPolicy& cp, const LoopState& ls, std::size_t n_steps, double dt,
+                      const ExplicitStepper* stepper, const ground::ReceiverRecorder& rec, const BoxSnapshots* snaps,
+                      OutputDir* dir) {
+  if (snaps)
+    for (const auto& [t, file] : snaps->written()) link_or_copy(dir->file(file), snapshot_store(cp.file) / file);
+  CheckpointWriter w(cp.file);
+  w.put(cp.key);
+  w.put(std::uint64_t(ls.next_step)), w.put(std::uint64_t(n_steps)), w.put(dt);
+  w.put(std::uint64_t(stepper ? 1 : 0));
+  if (stepper) stepper->write_state(w);
+  w.put(std::span<const double>(rec.t_s()));
+  w.put(std::uint64_t(rec.data().size()));
+  for (const auto& d : rec.data()) w.put(std::span<const double>(d));
+  w.put(std::span<const double>(ls.block_sum)), w.put(ls.block_t);
+  w.put(std::uint64_t(snaps ? snaps->calls() : 0));
+  w.put(std::uint64_t(snaps ? snaps->written().size() : 0));
+  if (snaps)
+    for (const auto& [t, file] : snaps->written()) w.put(t), w.put(file);
+  w.commit();
+}
+
+/// Restores a checkpoint of this run; returns the loop's state (next_step = n_steps: the run was complete).
+LoopState read_checkpoint(const CheckpointPolicy& cp, std::size_t n_steps, double dt, ExplicitStepper& stepper,
+                          ground::ReceiverRecorder& rec, BoxSnapshots* snaps, OutputDir* dir) {
+  const std::string item = "--resume";
+  CheckpointReader r(cp.file, item);
+  const std::string key = r.get_text();
+  if (key != cp.key)
+    throw InputError(item, fmt::format("the checkpoint {} is of another run (its case differs: {}); resume with the "
+                                       "command that made it, or remove the checkpoint",
+                                       cp.file.string(), first_difference(key, cp.key)));
+  LoopState ls;
+  ls.next_step = std::size_t(r.get_u64());
+  const auto n = std::size_t(r.get_u64());
+  const double dt_c = r.get_double();
+  if (n != n_steps || dt_c != dt || ls.next_step > n)
+    r.damaged(fmt::format("{} steps of {:.6g} s (at step {}) where this run has {} of {:.6g} s", n, dt_c, ls.next_step,
+                          n_steps, dt));
+  if (r.get_u64() != 0)
+    stepper.read_state(r);
+  else if (ls.next_step != n)
+    r.damaged("no stepper state before the run's end");
+  auto t = r.get_doubles();
+  const auto n_series = std::size_t(r.get_u64());
+  if (n_series != rec.data().size())
+    r.damaged(fmt::format("{} recorded series where this run has {}", n_series, rec.data().size()));
+  std::vector<std::vector<double>> data(n_series);
+  for (auto& d : data) d = r.get_doubles(t.size());
+  ls.block_sum = r.get_doubles(), ls.block_t = r.get_double();
+  const long calls = long(r.get_u64());
+  const auto n_snaps = std::size_t(r.get_u64());
+  if (n_snaps > 0 && !snaps) r.damaged("snapshots where this run writes none");
+  std::vector<std::pair<double, std::string>> written(n_snaps);
+  for (auto& [tt, file] : written) tt = r.get_double(), file = r.get_text();
+  r.verify();
+  rec.restore(std::move(t), std::move(data));
+  if (snaps) {
+    for (const auto& [tt, file] : written) {
+      const fs::path kept = snapshot_store(cp.file) / file;
+      std::error_code ec;
+      if (!fs::exists(kept, ec)) r.damaged("the snapshot it kept, " + kept.string() + ", is missing");
+      const fs::path staged = dir->file(file);
+      fs::remove(staged, ec);
+      link_or_copy(kept, staged);
+    }
+    snaps->resume(calls, written);
+  }
+  return ls;
+}
+
+}  // namespace
+
+void remove_checkpoint(const CheckpointPolicy& policy) {
+  if (!policy.enabled()) return;
+  std::error_code ec;
+  fs::remove(policy.file, ec);
+  fs::remove_all(snapshot_store(policy.file), ec);
 }
 
 GroundRunResult run_ground_loaded(const GroundModel& model,
@@ -70,18 +181,50 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
                          : std::string());
   std::optional<BoxSnapshots> snaps;
   if (dir && c.snapshot_every > 0) snaps.emplace(box, *dir, BoxSnapshots::Part::surface, c.snapshot_every, "surface");
+  require(c.record_block >= 1, "record_block", "must be at least 1");
+  const auto block = std::size_t(c.record_block);
+  const CheckpointPolicy& cp = c.checkpoint;
+  LoopState ls;
+  std::error_code ec;
+  if (cp.enabled() && cp.resume && fs::exists(cp.file, ec)) {
+    ls = read_checkpoint(cp, n_steps, dt, stepper, res.recorder, snaps ? &*snaps : nullptr, dir);
+    res.resumed_step = ls.next_step;
+    log << fmt::format("resumed from the checkpoint {} at step {} of {} (t = {:.4f} s)\n", cp.file.string(), ls.next_step,
+                       n_steps, double(ls.next_step) * dt);
+  } else if (cp.enabled() && cp.resume) {
+    log << fmt::format("no checkpoint of this run in {}: it starts from the beginning\n", cp.file.parent_path().string());
+  }
+  std::vector<double>& block_sum = ls.block_sum;
+  double& block_t = ls.block_t;
+  using Clock = std::chrono::steady_clock;
+  auto last_checkpoint = Clock::now();
+  const auto checkpoint = [&](std::size_t next, bool with_state) {
+    const Stopwatch sw;
+    ls.next_step = next;
+    write_checkpoint(cp, ls, n_steps, dt, with_state ? &stepper : nullptr, res.recorder, snaps ? &*snaps : nullptr, dir);
+    ++res.checkpoints;
+    std::error_code e;
+    const auto bytes = fs::file_size(cp.file, e);
+    log << fmt::format("checkpoint: step {} of {} (t = {:.4f} s) in {} ({:.1f} MB, {:.2f} s)\n", next, n_steps,
+                       double(next) * dt, cp.file.string(), e ? 0.0 : double(bytes) / 1e6, sw.seconds());
+    last_checkpoint = Clock::now();
+  };
   res.setup_s = setup.seconds();
   const Stopwatch stepping;
   Progress progress(c.label + ": stepping", c.progress);
+  progress.start_at(double(ls.next_step) / double(n_steps));
   std::vector<std::pair<std::size_t, double>> f;
-  require(c.record_block >= 1, "record_block", "must be at least 1");
-  const auto block = std::size_t(c.record_block);
-  std::vector<double> state, block_sum;
-  double block_t = 0;
-  for (std::size_t s = 0; s < n_steps; ++s) {
+  std::vector<double> state;
+  for (std::size_t s = ls.next_step; s < n_steps; ++s) {
     f.clear();
     const double t = stepper.t();
-    load(t, f);
+    try {
+      load(t, f);
+    } catch (const Interrupted&) {
+      // A load that stops the run (an interrupt seen while reading it): the state after the last whole step.
+      if (cp.enabled()) checkpoint(s, true);
+      throw;
+    }
     if (c.ramp_s > 0 && t < c.ramp_s) {
       const double w = 0.5 * (1 - std::cos(std::numbers::pi * t / c.ramp_s));  // raised cosine switch-on
       for (auto& p : f) p.second *= w;
@@ -101,9 +244,19 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
       }
     }
     if (snaps) snaps->record(stepper);
-    progress.update(double(s + 1) / double(n_steps));
+    if (cp.enabled() && cp.every_s > 0 &&
+        std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= cp.every_s)
+      checkpoint(s + 1, true);
+    try {
+      progress.update(double(s + 1) / double(n_steps));
+    } catch (const Interrupted&) {
+      // The state after this whole step: a resumed run continues with the next one.
+      if (cp.enabled()) checkpoint(s + 1, true);
+      throw;
+    }
   }
   progress.finish();
+  if (cp.enabled()) checkpoint(n_steps, false);
   if (snaps) snaps->finish();
   res.stepping_s = stepping.seconds();
   res.peak_rss_mb = roadvib::peak_rss_mb();

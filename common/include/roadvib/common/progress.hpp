@@ -12,6 +12,8 @@ class Progress {
   explicit Progress(std::string label, bool enabled = true);
   /// fraction in [0, 1]. Throws Interrupted (common/interrupt.hpp) once SIGINT or SIGTERM has arrived.
   void update(double fraction);
+  /// The work starts at `fraction` (a resumed run): the remaining time is extrapolated from the work done here.
+  void start_at(double fraction) { f0_ = fraction; }
   /// Prints the final 100 % line and a newline.
   void finish();
   double elapsed_s() const;
@@ -19,6 +21,7 @@ class Progress {
  private:
   std::string label_;
   bool enabled_, done_ = false;
+  double f0_ = 0;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

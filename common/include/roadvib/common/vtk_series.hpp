@@ -71,6 +71,7 @@ class PvdSeries {
   /// Writes the collection (times printed so that they read back exactly).
   void write(const std::filesystem::path& path) const;
   std::size_t size() const { return entries_.size(); }
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
 
  private:
   std::vector<std::pair<double, std::string>> entries_;

@@ -12,8 +12,7 @@
 
 namespace roadvib::green {
 
-/// 16 lowercase hex digits of the FNV-1a 64-bit hash of `text` (Fowler, Noll and Vo; offset basis
-/// 14695981039346656037, prime 1099511628211).
+/// The entry's hash of `text` (roadvib::text_hash: 16 hex digits of its FNV-1a 64-bit hash).
 std::string key_hash(const std::string& text);
 
 /// The default cache folder (see the file comment).

@@ -44,6 +44,10 @@ class ReceiverRecorder {
   }
   /// The table of receivers.csv.
   Table table() const;
+  /// Every recorded series (component c of receiver r at 9 r + c), and their replacement by records kept
+  /// elsewhere (a checkpoint): `data` must hold 9 series per receiver, each as long as `t_s`.
+  const std::vector<std::vector<double>>& data() const { return data_; }
+  void restore(std::vector<double> t_s, std::vector<std::vector<double>> data);
 
  private:
   std::vector<Receiver> receivers_;

@@ -29,6 +29,11 @@ class BoxSnapshots {
   /// Writes DIR/<name>.pvd (call once at the end; nothing if no snapshot was taken).
   void finish();
   std::size_t count() const { return series_.size(); }
+  /// The snapshots written so far (time, file relative to the output folder) and the calls to record().
+  const std::vector<std::pair<double, std::string>>& written() const { return series_.entries(); }
+  long calls() const { return calls_; }
+  /// Continues a series whose files (`written`, already in the output folder) a checkpoint kept.
+  void resume(long calls, const std::vector<std::pair<double, std::string>>& written);
   /// The grid nodes written (BoxGrid::node numbering, ascending), their coordinates and the cells on them.
   const std::vector<std::size_t>& nodes() const { return nodes_; }
   const std::vector<std::array<double, 3>>& points_m() const { return points_; }

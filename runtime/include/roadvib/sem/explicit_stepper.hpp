@@ -31,10 +31,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "roadvib/sem/elastic_box.hpp"
+#include "roadvib/sem/run_checkpoint.hpp"
 
 namespace roadvib::sem {
 
@@ -85,10 +87,15 @@ class ExplicitStepper {
   ExplicitStepper(const ElasticBox& box, double dt_s, const LocalTimeStepping& lts, double damping_tau_s = 0);
 
   /// One step with the external nodal forces of time t_n given as (dof, N) pairs (summed when repeated).
-  /// Every kFiniteCheckEvery steps the velocities are checked: std::runtime_error (naming the time, the step
-  /// and dt) once any is not finite, so that an unstable run stops instead of writing NaN.
+  /// The step's loads and new velocities are checked: std::runtime_error at the step where one stops being
+  /// finite, naming the time, the step, the node's position and direction and the likely cause (a load that
+  /// is not finite, else an unstable step), so that a run stops instead of writing NaN.
   void step(const std::vector<std::pair<std::size_t, double>>& f_ext);
-  static constexpr std::size_t kFiniteCheckEvery = 64;
+
+  /// The state carried from step to step (u, u_prev, v, v_prev, the low-passed velocity, t, the step count),
+  /// for checkpoints: read_state continues exactly where write_state was called.
+  void write_state(CheckpointWriter& w) const;
+  void read_state(CheckpointReader& r);
 
   double t() const { return t_; }                   ///< time of u()
   double dt() const { return dt_; }
@@ -106,7 +113,8 @@ class ExplicitStepper {
 
  private:
   void init_factors(double damping_tau_s);
-  void check_finite() const;
+  [[noreturn]] void report_non_finite(const std::vector<std::pair<std::size_t, double>>& f_ext) const;
+  std::string dof_position(std::size_t dof) const;  // "(x, y, z) m, direction"
   void update(std::size_t n);  // v, u (and the low-passed velocity) from r_
   /// r (forces of the coarse step, dashpots aside) -> M a_n of the LTS scheme on the substep DOFs.
   void fine_substeps(const double* u, std::vector<double>& r);
@@ -122,6 +130,7 @@ class ExplicitStepper {
   ElementSet touch_fine_;
   std::vector<std::size_t> fine_dofs_, sub_dofs_;
   std::vector<double> uc_, zf_, y_, d_, d_prev_, w_;
+  bool non_finite_ = false;  // a velocity of the last step is not finite
 };
 
 }  // namespace roadvib::sem

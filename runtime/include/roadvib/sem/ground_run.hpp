@@ -20,6 +20,7 @@
 #include "roadvib/sem/box_receivers.hpp"
 #include "roadvib/sem/ground_model.hpp"
 #include "roadvib/sem/moving_load.hpp"
+#include "roadvib/sem/run_checkpoint.hpp"
 
 namespace roadvib::sem {
 
@@ -52,13 +53,24 @@ struct GroundRunCase {
   int record_block = 1;
   bool progress = true;
   std::string label = "ground_response";
+  /// Checkpoints (run_checkpoint.hpp): every checkpoint.every_s of wall-clock time, when interrupted (SIGINT,
+  /// SIGTERM: the state after the last whole step), and at the end (the records only, so that a job that
+  /// runs this run again resumes it at once); remove_checkpoint() once its results are safe. With resume,
+  /// the run continues from the file when it holds this run (its key), and starts from the beginning when
+  /// there is none; a file of another run is an InputError naming the first difference.
+  CheckpointPolicy checkpoint;
 };
+
+/// Removes a run's checkpoint file and the snapshots it kept (after the run's results are committed).
+void remove_checkpoint(const CheckpointPolicy& policy);
 
 struct GroundRunResult {
   ground::ReceiverRecorder recorder;
   std::size_t n_elements = 0, n_void = 0, n_layered = 0, n_nodes = 0, n_dofs = 0, n_steps = 0;
   double dt_s = 0, stable_dt_s = 0, setup_s = 0, stepping_s = 0, peak_rss_mb = 0;
   int substeps = 1;
+  std::size_t resumed_step = 0;  ///< the step a checkpoint resumed from (0: from the start)
+  std::size_t checkpoints = 0;   ///< checkpoints written (the final one included)
 };
 
 /// Steps the model under `loads` (whose forces are read at t_begin + t). Times in the recorder run from 0
