@@ -84,6 +84,12 @@ LtsPlan plan_local_time_stepping(const ElasticBox& box, const std::vector<std::u
   plan.coarse_stable_dt_s = stable_step_s(box, 1.05 * lambda_c, tau);
   plan.fine_stable_dt_s = 2 / std::sqrt(1.05 * lambda_max);
   plan.dt_s = dt_s > 0 ? dt_s : safety * plan.coarse_stable_dt_s;
+  // A step above the coarse elements' own limit is unstable whatever the substeps: refused before they are
+  // counted (a step of seconds would ask for tens of thousands of them).
+  if (plan.dt_s > plan.coarse_stable_dt_s)
+    throw InputError("--dt-s", fmt::format("{:.4g} s is above the stable step {:.4g} s of the soil's elements (the road's "
+                                           "are substepped): give at most {:.4g} s, or 0 for 0.9 of it",
+                                           plan.dt_s, plan.coarse_stable_dt_s, plan.coarse_stable_dt_s));
   // The fine modes stay stable while dt^2 omega^2 <= 2 (1 + 1 / delta) P'(1) (see fine_substeps); P'(1) ~ p^2.
   const double need = plan.dt_s * plan.dt_s / (safety * safety * plan.fine_stable_dt_s * plan.fine_stable_dt_s) * 4;
   int p = std::max(1, int(std::ceil(plan.dt_s / (safety * plan.fine_stable_dt_s) - 1e-9)));
