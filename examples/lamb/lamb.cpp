@@ -92,10 +92,12 @@ int main(int argc, char** argv) {
     require(o.symmetry == "quarter" || o.symmetry == "none", "--symmetry", "must be quarter or none");
     std::vector<ground::Layer> layers;
     const bool homogeneous = o.layers.empty();
-    if (homogeneous)
+    if (homogeneous) {
+      const double beta = o.betas.empty() ? 0.0 : ground::number(o.betas, "--beta-s");
+      require(beta >= 0, "--beta-s", fmt::format("damping beta must be >= 0, got {:g} s", beta));
       layers = {{std::numeric_limits<double>::infinity(),
-                 fem::Material::from_speeds("halfspace", o.cs, o.cp, o.rho, o.betas.empty() ? 0.0 : ground::number(o.betas, "--beta-s"),
-                                            "--cs-m-s/--cp-m-s/--rho-kg-m3")}};
+                 fem::Material::from_speeds("halfspace", o.cs, o.cp, o.rho, beta, "--cs-m-s/--cp-m-s/--rho-kg-m3")}};
+    }
     else
       layers = ground::parse_speed_layers(o.layers, o.betas, "--layers", "--beta-s");
     std::vector<double> distances;

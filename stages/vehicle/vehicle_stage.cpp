@@ -74,6 +74,10 @@ std::string model_parameter_list(const std::string& model) {
 void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
   vehicle::VehicleCase vc = c.vehicle;
   require(!c.out.empty(), "--out", "an output directory is required");
+  if (!vc.road.csv_path.empty() && vc.road.kind != "csv")
+    throw InputError("--profile-csv",
+                     "a profile file is read only with --obstacle csv (the obstacle is '" + vc.road.kind +
+                         "'): give --obstacle csv, or drop the file");
   auto model = models::make_model(vc.model);
   if (!c.roughness_class.empty()) {
     road::RoughnessSpec rs = c.roughness;

@@ -25,6 +25,7 @@ Material Material::from_moduli(std::string name, double E_Pa, double nu, double 
 Material Material::from_speeds(std::string name, double cs, double cp, double rho, double beta, const std::string& item) {
   if (!(cs > 0) || !(cp > 0))
     throw InputError(item, fmt::format("wave speeds must be > 0, got Cs = {:g} m/s, Cp = {:g} m/s", cs, cp));
+  if (!(rho > 0)) throw InputError(item, fmt::format("density must be > 0, got {:g} kg/m^3", rho));
   const double r2 = (cp * cp) / (cs * cs);
   const double nu = (r2 - 2) / (2 * (r2 - 1));
   if (!(r2 > 1) || !(nu >= 0 && nu < 0.5))
