@@ -90,7 +90,8 @@ void plot_receiver(const std::filesystem::path& png, const PostResult& r, const 
       q.x.push_back(f.f_hz[k]), q.y.push_back(1e3 * f.amplitude[k]);
     sp.series.push_back(q);
   }
-  plot_png(png, "receiver " + rr.name + " (free field)", {th, sp});
+  plot_png(png, "receiver " + rr.name + " (free field)" + (rr.zero_record ? ": ZERO RECORD, no motion reached it" : ""),
+           {th, sp});
 }
 
 

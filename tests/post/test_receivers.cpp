@@ -2,9 +2,11 @@
 // constant offset (the drift the paper's high-pass removes), the high-passed PPV is the burst's
 // amplitude, the dominant frequency the burst's, the distance comes from the name (negative for "d-8m"),
 // and KB_Fmax is that of the burst alone; without the high-pass the offset is in the PPV. Missing columns
-// and a non-uniform time step are InputErrors naming the column and the file.
+// and a non-uniform time step are InputErrors naming the column and the file; a receiver whose velocity is
+// zero throughout is named in a warning.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "roadvib/common/error.hpp"
@@ -115,4 +117,21 @@ TEST(PostReceivers, DistanceFromTheName) {
   EXPECT_DOUBLE_EQ(*distance_from_name("r12.5m"), 12.5);
   for (const char* name : {"r-2m", "d--8m", "d-m", "d8", "deep", "d8mm", "-d8m"})
     EXPECT_FALSE(distance_from_name(name).has_value()) << name;
+}
+
+TEST(PostReceivers, AZeroRecordIsNamedInAWarning) {
+  Table t = receivers_table(1500);
+  for (const char* q : {"vx_m_s", "vy_m_s", "vz_m_s"}) {
+    auto& col = t.data[std::size_t(std::find(t.columns.begin(), t.columns.end(), fmt::format("r12.5m_{}", q)) -
+                                   t.columns.begin())];
+    std::fill(col.begin(), col.end(), 0.0);
+  }
+  PostOptions o;
+  o.file = "zero.csv";
+  const PostResult r = process_receivers(t, o);
+  EXPECT_FALSE(r.receivers[0].zero_record);
+  EXPECT_TRUE(r.receivers[1].zero_record);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("receiver r12.5m: its velocity is zero throughout the record (zero.csv)"), std::string::npos)
+      << r.warnings[0];
 }

@@ -95,11 +95,14 @@ PostResult process_receivers(const Table& t, const PostOptions& o) {
     rr.name = names[k];
     rr.distance_m = distance_from_name(rr.name);
     double kb = 0;
+    bool zero = true;
     for (int c = 0; c < 3; ++c) {
       const auto& raw = t.data[cols[3 * k + static_cast<std::size_t>(c)]];
-      for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t i = 0; i < n; ++i) {
         if (!std::isfinite(raw[i]))
           throw InputError(rr.name + kComponent[c], "not a finite number", o.file, t.line_of(i));
+        zero = zero && raw[i] == 0;
+      }
       std::vector<double> v = raw;
       if (!hp.empty()) v = filtfilt(hp, v, pad);
       if (!lp.empty()) v = filtfilt(lp, v, pad);
@@ -118,6 +121,11 @@ PostResult process_receivers(const Table& t, const PostOptions& o) {
     const int dominant = static_cast<int>(std::max_element(rr.ppv_mm_s, rr.ppv_mm_s + 3) - rr.ppv_mm_s);
     rr.dominant_frequency_hz = rr.f_dominant_component_hz[dominant];
     rr.kb_fmax = kb;
+    rr.zero_record = zero;
+    if (zero)
+      r.warnings.push_back(fmt::format("receiver {}: its velocity is zero throughout the record ({}): no motion reached it "
+                                       "(check the ground run's window and loads); its PPV is 0 and its plots are flat",
+                                       rr.name, o.file));
     r.receivers.push_back(std::move(rr));
   }
   return r;

@@ -33,6 +33,7 @@ struct ReceiverResult {
   double t_peak_s = 0;                 // time of the peak vector sum
   double dominant_frequency_hz = 0;    // zero-crossing frequency of the component with the largest PPV at its peak
   double kb_fmax = 0;                  // max over the three components of KB_Fmax (DIN 4150-2)
+  bool zero_record = false;            // every velocity sample is zero (a warning says so)
 };
 
 struct PostResult {
