@@ -92,7 +92,7 @@ int Model::main(int argc, char** argv) {
   try {
     const Derived der = derive(*d_);
     const GeneratedCode code = emit(*d_, der);
-    OutputDir out(out_dir);
+    OutputDir out(out_dir, OutputDir::Mode::shared);  // other generators write there too
     for (const auto& [name, text] : {std::pair{d_->name + ".hpp", &code.header}, std::pair{d_->name + ".cpp", &code.source}}) {
       std::ofstream f(out.file(name), std::ios::binary);
       f << *text;

@@ -45,5 +45,6 @@ TEST(PvdSeries, SnapshotsInASubfolderThroughOutputDir) {
     ASSERT_TRUE(fs::is_regular_file(vtu)) << vtu;
     EXPECT_EQ(test::parse_xml(test::slurp(vtu))->only("Piece").attrs.at("NumberOfPoints"), "12");
   }
-  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator{}), 2);  // no staging left
+  // surface.pvd, snapshots/ and the manifest (OutputDir::kManifest): no staging left
+  EXPECT_EQ(std::distance(fs::directory_iterator(root), fs::directory_iterator{}), 3);
 }
