@@ -47,7 +47,11 @@ int stage_main(const std::string& name, const std::string& description, int argc
   return guarded(name, [&] {
     if (!case_file.empty()) schema.apply_toml(case_file, case_table);
     schema.apply_command_line();
-    return run();
+    try {
+      return run();
+    } catch (const InputError& e) {
+      throw schema.located(e);  // a key set in the case file is named there, with its line
+    }
   });
 }
 

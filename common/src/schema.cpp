@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -379,7 +380,7 @@ void Schema::apply_command_line() {
 }
 
 void Schema::apply_toml(const std::string& path, const std::string& table) {
-  case_file_ = path;
+  case_file_ = path, case_table_ = table;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError("--case", "is a directory, expected a TOML case file", path);
   toml::table root;
@@ -512,6 +513,46 @@ std::vector<std::string> Schema::command_line() const {
   if (table_)
     for (const auto& [n, v] : *table_->values) out.insert(out.end(), {table_->flag, n + "=" + exact(v)});
   return out;
+}
+
+std::string message_of(const InputError& e) {
+  std::string prefix;
+  if (!e.file().empty()) prefix = e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : std::string()) + ": ";
+  prefix += e.item() + ": ";
+  const std::string w = e.what();
+  return w.rfind(prefix, 0) == 0 ? w.substr(prefix.size()) : w;
+}
+
+bool split_origin(const std::string& origin, std::string& file, int& line) {
+  const auto colon = origin.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 >= origin.size() ||
+      origin.find_first_not_of("0123456789", colon + 1) != std::string::npos || origin.rfind("--", 0) == 0)
+    return false;
+  file = origin.substr(0, colon);
+  line = std::atoi(origin.c_str() + colon + 1);
+  return true;
+}
+
+InputError Schema::located(const InputError& e, bool whole_run) const {
+  if (!e.file().empty()) return e;
+  const std::string& item = e.item();
+  for (std::size_t i = 0; i < info_.size(); ++i) {
+    const auto& k = info_[i];
+    const std::string flag = flag_of(k.key);
+    if (item != flag && item.rfind(flag + " ", 0) != 0) continue;
+    const std::string rest = item.substr(flag.size());  // " layer 2", or nothing
+    const std::string& origin = entries_[i]->origin;
+    const std::string name = whole_run && !k.case_id.empty() ? k.case_id
+                             : case_table_.empty()            ? k.key
+                                                              : case_table_ + "." + k.key;
+    std::string file;
+    int line = 0;
+    if (split_origin(origin, file, line)) return InputError(name + rest, message_of(e), file, line);
+    if (origin.rfind("-", 0) == 0) return InputError(origin + rest, message_of(e));  // another option set it
+    if (whole_run && !k.case_id.empty()) return InputError(k.case_id + rest, message_of(e));
+    return e;
+  }
+  return e;
 }
 
 std::string Schema::reference_markdown() const {

@@ -88,11 +88,6 @@ std::string tracks_in_cache(const fs::path& dir, const std::string& key) {
 }  // namespace
 
 void run_green_route(const GroundCase& c, const GroundSetup& s) {
-  require(c.green_compute == "missing" || c.green_compute == "never" || c.green_compute == "always", "--green-compute",
-          "expected missing, never or always, got '" + c.green_compute + "'");
-  require(c.green_x_max >= 0, "--green-x-max-m", fmt::format("must not be negative (0: automatic), got {:g}", c.green_x_max));
-  require(c.green_duration >= 0, "--green-duration-s",
-          fmt::format("must not be negative (0: automatic), got {:g}", c.green_duration));
   const auto& forces = s.forces;
   // The wheel tracks: each wheel's y must stay put (a wheel that changes lane needs the moving-load run).
   green::ConvolutionCase cc;

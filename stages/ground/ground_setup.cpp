@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/resolution.hpp"
 #include "roadvib/sem/box_memory.hpp"
@@ -38,10 +39,44 @@ std::vector<ground::Layer> road_materials(const std::vector<LayerSpec>& layers) 
   std::vector<ground::Layer> out;
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const auto& L = layers[i];
-    out.push_back({L.thickness_m, fem::Material::from_moduli(L.name, L.young_modulus(), L.poisson_ratio(), L.rho_kg_m3, 0.0,
-                                                            fmt::format("--road layer {}", i + 1))});
+    const std::string item = fmt::format("--road layer {}", i + 1);
+    check_layer(L, false, [&](const std::string&, const std::string& m) { throw InputError(item, m); });
+    out.push_back({L.thickness_m,
+                   fem::Material::from_moduli(L.name, L.young_modulus(), L.poisson_ratio(), L.rho_kg_m3, 0.0, item)});
   }
   return out;
+}
+
+/// The least number of elements over [0, length] of size h inside, growing to h * growth through an absorbing
+/// layer of thickness `layer` at `ends` of its ends (sem::partition places at least this many).
+double least_elements(double length, double h, double layer, int ends, double growth) {
+  const double inner = std::max(0.0, length - ends * layer);
+  return std::max(1.0, std::ceil(inner / h - 1e-9) + ends * std::ceil(layer / (h * growth) - 1e-9));
+}
+
+/// Nodes of the smallest box of any run of `c` (the wheels' path only adds to it): along x the receiver line
+/// with its margins, along y [y_lo, y_hi] with the margins, down to the depth; element sizes of the resolution
+/// target (sem::build_ground_model).
+double least_box_nodes(const GroundCase& c, const std::vector<ground::Layer>& soil, double y_lo, double y_hi,
+                       double layer) {
+  auto h_of = [&](double cs) { return c.size > 0 ? c.size : c.order * cs / c.fmax / c.ppw; };
+  const double hxy = h_of(soil.front().material.cs_m_s());
+  const double nx = least_elements(2 * c.margin + 2 * layer, hxy, layer, 2, c.absorbing_growth);
+  const double ny = least_elements(y_hi - y_lo + 2 * c.y_margin + 2 * layer, hxy, layer, 2, c.absorbing_growth);
+  double nz = 0, top = 0;
+  for (std::size_t i = 0; i < soil.size(); ++i) {
+    const bool last = i + 1 == soil.size();
+    const double t = last ? c.depth + layer - top : soil[i].thickness_m;
+    nz += least_elements(t, h_of(soil[i].material.cs_m_s()), last ? layer : 0.0, last ? 1 : 0, c.absorbing_growth);
+    top += t;
+  }
+  const double n = c.order;
+  return (nx * n + 1) * (ny * n + 1) * (nz * n + 1);
+}
+
+/// The memory estimate of a box of `nodes` nodes (the model and the stepper, as sem::build_ground_model checks it).
+sem::BoxMemoryEstimate box_memory(double nodes) {
+  return sem::estimate_box_memory(static_cast<std::size_t>(std::min(nodes, 1e15)), 0, 0, false, false);
 }
 
 /// The loads line's wheels: "4 wheels (the file's per-wheel columns) at y = 1, -1, 1, -1 m" or "2 axles as 4
@@ -62,7 +97,7 @@ std::vector<ground::Layer> soil_materials(const std::vector<LayerSpec>& layers, 
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const auto& L = layers[i];
     const std::string item = fmt::format("--soil layer {}", i + 1);
-    require(L.eta >= 0, item, "the loss factor must not be negative");
+    check_layer(L, true, [&](const std::string&, const std::string& m) { throw InputError(item, m); });
     out.push_back({L.thickness_m,
                    fem::Material::from_speeds(L.name, L.shear_speed(), L.compression_speed(), L.rho_kg_m3,
                                               fem::Material::beta_from_loss_factor(L.eta, f_eta), item)});
@@ -70,8 +105,10 @@ std::vector<ground::Layer> soil_materials(const std::vector<LayerSpec>& layers, 
   return out;
 }
 
-GroundSetup prepare_ground(const GroundCase& c) {
-  GroundSetup s;
+void check_ground_case(const GroundCase& c) {
+  require(c.method == "direct" || c.method == "green", "--method",
+          "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
+          "tracks), got '" + c.method + "'");
   require(!c.forces.empty(), "--forces", "a contact_forces.csv of the vehicle step is required");
   require(!c.out.empty(), "--out", "an output directory is required");
   require(c.mesh.empty(), "--mesh",
@@ -94,6 +131,60 @@ GroundSetup prepare_ground(const GroundCase& c) {
   require(c.ramp >= 0, "--ramp-s", "must not be negative" + got(c.ramp));
   require(c.t_start >= 0, "--t-start-s", "must not be negative (0: automatic)" + got(c.t_start));
   require(c.eta_f > 0, "--eta-frequency-hz", "must be > 0" + got(c.eta_f));
+  require(c.duration >= 0, "--duration-s", fmt::format("must not be negative (0: automatic), got {:g} s", c.duration));
+  (void)sem::parse_load_part(c.load);
+  const auto dist = parse_distances(c.receivers, "--receivers-m");
+  // The layers' physics (Poisson's ratio in [0, 0.5), Cp >= sqrt(2) Cs, positive density and moduli).
+  const auto soil = soil_materials(c.soil, c.eta_f);
+  (void)road_materials(c.road);
+  double interfaces = 0;
+  for (std::size_t i = 0; i + 1 < c.soil.size(); ++i) interfaces += c.soil[i].thickness_m;
+  require(c.depth > interfaces, "--depth-m",
+          fmt::format("the box ({:g} m deep) must reach below the last soil layer interface ({:g} m down)", c.depth,
+                      interfaces));
+  double cs_min = std::numeric_limits<double>::infinity();
+  for (const auto& l : soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+  const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
+  require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
+  require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
+  require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
+          "expected band-limited or kelvin-voigt, got '" + c.damping + "'");
+  require(c.cutoff >= 0, "--damping-cutoff-hz", "must not be negative");
+  const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
+  require(fc == 0 || fc >= 2 * c.fmax, "--damping-cutoff-hz",
+          fmt::format("{:g} Hz is too close to f_max = {:g} Hz (the damping would differ from the paper's inside the "
+                      "band): use at least 2 f_max", fc, c.fmax));
+  if (c.method == "green") {
+    require(c.green_compute == "missing" || c.green_compute == "never" || c.green_compute == "always", "--green-compute",
+            "expected missing, never or always, got '" + c.green_compute + "'");
+    require(c.green_x_max >= 0, "--green-x-max-m",
+            fmt::format("must not be negative (0: automatic), got {:g}", c.green_x_max));
+    require(c.green_duration >= 0, "--green-duration-s",
+            fmt::format("must not be negative (0: automatic), got {:g}", c.green_duration));
+  }
+  // The receivers must lie in a model this machine can hold: the smallest box of any run (the receivers, the
+  // road strip and the margins; the wheels' path only adds to it) against the memory available now.
+  const double avail = available_memory_mb();
+  const double rmax = *std::max_element(dist.begin(), dist.end()), rmin = *std::min_element(dist.begin(), dist.end());
+  const bool road = !c.road.empty();
+  const double road_lo = road ? c.road_axis - 0.5 * c.road_width : -rmin, road_hi = road ? c.road_axis + 0.5 * c.road_width : -rmin;
+  const auto least = box_memory(least_box_nodes(c, soil, std::min(-rmax, road_lo), std::max(-rmin, road_hi), layer));
+  if (avail > 0 && least.total_mb() > 0.9 * avail) {
+    const auto without = box_memory(least_box_nodes(c, soil, road_lo, road_hi, layer));
+    const double far = std::max(std::abs(rmax), std::abs(rmin));
+    if (without.total_mb() <= 0.9 * avail)
+      throw InputError("--receivers-m",
+                       fmt::format("a receiver {:g} m from the wheel path lies beyond any model this machine can hold: "
+                                   "the smallest box that reaches it needs about {:.0f} MB, more than the {:.0f} MB "
+                                   "available; nearer receivers, a lower --fmax-hz or a larger --size-m",
+                                   far, least.total_mb(), avail));
+    sem::require_memory(least, "--fmax-hz", "a lower --fmax-hz, fewer --points-per-wavelength, a larger --size-m or smaller margins");
+  }
+}
+
+GroundSetup prepare_ground(const GroundCase& c) {
+  check_ground_case(c);
+  GroundSetup s;
   s.load_part = sem::parse_load_part(c.load);
   s.forces = sem::read_wheel_forces(c.forces, c.track.value_or(kDefaultTrackWidth_m));
   const auto& forces = s.forces;
@@ -111,7 +202,6 @@ GroundSetup prepare_ground(const GroundCase& c) {
   const auto& front = forces.wheels.front();
   const auto& rear = forces.wheels.back();
   const double t0 = c.t_start > 0 ? c.t_start : std::max(forces.t_s.front(), time_at(forces.t_s, front.x_m, -c.lead_m - c.x_shift));
-  require(c.duration >= 0, "--duration-s", fmt::format("must not be negative (0: automatic), got {:g} s", c.duration));
   const double dur = c.duration > 0 ? c.duration : time_at(forces.t_s, rear.x_m, 3.0 - c.x_shift) + 0.5 - t0;
   require(dur > 0, "--duration-s", "the run would have no length");
   s.t0_s = t0, s.duration_s = dur;
@@ -147,20 +237,11 @@ GroundSetup prepare_ground(const GroundCase& c) {
   double cs_min = std::numeric_limits<double>::infinity();
   for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
   const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
-  require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
-  require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
   ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;
   ms.absorbing_layer_m = layer, ms.absorbing_amplitude = c.absorbing_amplitude, ms.absorbing_growth = c.absorbing_growth;
   ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
   ms.x_breaks_m = {c.receiver_x};
-  require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
-          "expected band-limited or kelvin-voigt, got '" + c.damping + "'");
-  require(c.cutoff >= 0, "--damping-cutoff-hz", "must not be negative");
-  const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
-  require(fc == 0 || fc >= 2 * c.fmax, "--damping-cutoff-hz",
-          fmt::format("{:g} Hz is too close to f_max = {:g} Hz (the damping would differ from the paper's inside the "
-                      "band): use at least 2 f_max", fc, c.fmax));
-  s.damping_cutoff_hz = fc;
+  s.damping_cutoff_hz = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
   s.wheels = wheels_text(forces, wheel_y);
   return s;
 }

@@ -124,9 +124,6 @@ void ground_schema(Schema& s, GroundCase& c) {
 }
 
 void run_ground_stage(const GroundCase& c) {
-  require(c.method == "direct" || c.method == "green", "--method",
-          "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
-          "tracks), got '" + c.method + "'");
   const GroundSetup s = prepare_ground(c);
   if (c.method == "green") return run_green_route(c, s);
   const auto& forces = s.forces;

@@ -54,6 +54,14 @@ std::vector<double> parse_distances(const std::string& text, const std::string& 
 /// The receivers.csv name of the receiver at distance d: "d8m", "d2.5m"; "d-8m" for the +y side.
 std::string receiver_name(double distance_m);
 
+/// Every check of `c` that needs no force file: the options' ranges, the layers' physics (Poisson's ratio in
+/// [0, 0.5), Cp >= sqrt(2) Cs, positive densities and moduli), the receivers (a list without repeats, within a
+/// model this machine can hold), the box depth below the soil's interfaces, the damping and the route's
+/// options. InputError naming the option as ground_response writes it ("--fmax-hz", "--soil layer 2"; a
+/// caller that set the key from a case file names it there: Schema::located). run_ground_stage calls it
+/// first; the pipeline, before its first stage runs.
+void check_ground_case(const GroundCase& c);
+
 /// Runs the ground step and writes receivers.csv, surface.pvd + snapshots/, resolution.txt, case.toml and
 /// run.json into c.out (staged: a failure leaves nothing behind). Each wheel of the force file loads its
 /// own patch (sem::read_wheel_forces; per-axle files: two wheels per axle at -+ the track width / 2).

@@ -23,6 +23,27 @@ double LayerSpec::young_modulus() const {
   return moduli ? E_Pa : 2 * rho_kg_m3 * cs_m_s * cs_m_s * (1 + poisson_ratio());
 }
 
+void check_layer(const LayerSpec& L, bool soil, const LayerFault& fault) {
+  if (!(L.rho_kg_m3 > 0)) fault("rho_kg_m3", fmt::format("density must be > 0, got {:g} kg/m^3", L.rho_kg_m3));
+  if (L.moduli) {
+    if (!(L.E_Pa > 0)) fault("E_Pa", fmt::format("Young's modulus must be > 0, got {:g} Pa", L.E_Pa));
+    if (!(L.nu >= 0 && L.nu < 0.5))
+      fault("nu", fmt::format("Poisson's ratio must be in [0, 0.5), got {:g}{}", L.nu,
+                              L.nu == 0.5 ? " (0.5 is incompressible: no finite compression wave speed)" : ""));
+  } else {
+    if (!(L.cs_m_s > 0)) fault("cs_m_s", fmt::format("the shear wave speed must be > 0, got {:g} m/s", L.cs_m_s));
+    if (!(L.cp_m_s > 0)) fault("cp_m_s", fmt::format("the compression wave speed must be > 0, got {:g} m/s", L.cp_m_s));
+    // As fem::Material::from_speeds: nu = (r2 - 2) / (2 (r2 - 1)) with r2 = (Cp / Cs)^2.
+    const double r2 = (L.cp_m_s * L.cp_m_s) / (L.cs_m_s * L.cs_m_s);
+    const double nu = (r2 - 2) / (2 * (r2 - 1));
+    if (!(r2 > 1) || !(nu >= 0 && nu < 0.5))
+      fault("cp_m_s", fmt::format("Cs = {:g} m/s and Cp = {:g} m/s give a Poisson ratio outside [0, 0.5): Cp must be at "
+                                  "least sqrt(2) Cs = {:.4g} m/s",
+                                  L.cs_m_s, L.cp_m_s, std::sqrt(2.0) * L.cs_m_s));
+  }
+  if (soil && !(L.eta >= 0)) fault("eta", fmt::format("the loss factor must not be negative, got {:g}", L.eta));
+}
+
 namespace {
 
 const ground::LayerColumns kSoil{{"thickness_m", "cs_m_s", "cp_m_s", "rho_kg_m3", "loss_factor"},

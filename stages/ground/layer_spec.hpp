@@ -3,6 +3,7 @@
 // and in the stage's case file, and the conversions between speeds and moduli of isotropic elasticity.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,15 @@ struct LayerSpec {
   double young_modulus() const;
   double poisson_ratio() const;
 };
+
+/// Receives a layer's fault: the field at fault ("rho_kg_m3", "E_Pa", "nu", "cs_m_s", "cp_m_s", "eta") and what
+/// was expected; it throws.
+using LayerFault = std::function<void(const std::string& field, const std::string& message)>;
+
+/// The physics of one layer, as the ground model takes it: density > 0; as moduli E > 0 and a Poisson ratio in
+/// [0, 0.5); as wave speeds Cs, Cp > 0 with Cp >= sqrt(2) Cs (the same Poisson range); a soil layer's loss factor
+/// >= 0. Calls `fault` for the first field at fault.
+void check_layer(const LayerSpec& L, bool soil, const LayerFault& fault);
 
 /// Parses soil layers; `item` ("--soil") names the option in errors ("--soil layer 2: ...").
 std::vector<LayerSpec> parse_soil_layers(const std::string& text, const std::string& item);

@@ -69,18 +69,25 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
   res.cases = stage_cases(rc, dirs);
   const StageCases& c = *res.cases;
   const int n = c.run_vehicle ? 3 : 2;
-  auto stage = [&](const std::string& name, const std::function<void()>& body) {
+  auto stage = [&](const std::string& name, Stage st, const std::function<void()>& run) {
     const std::string progress = fmt::format("{}stage {}/{}: {} ...", label, res.stages.size() + 1, n, name);
     std::printf("%s", progress.c_str());
     std::fflush(stdout);
+    const auto body = [&] {
+      try {
+        run();
+      } catch (const InputError& e) {
+        throw located(rc, c, st, e);  // what only the run finds (the force file's window), named as the user set it
+      }
+    };
     const StageRun r = call_stage(name, log, progress, body);
     std::printf(" %.1f s, peak %.0f MB\n", r.seconds, r.peak_memory_mb);
     std::fflush(stdout);
     res.stages.push_back(r);
   };
-  if (c.run_vehicle) stage("truck_over_bump", [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
-  stage("ground_response", [&] { stages::run_ground_stage(c.ground); });
-  stage("postprocess", [&] { stages::run_post_stage(c.post); });
+  if (c.run_vehicle) stage("truck_over_bump", Stage::vehicle, [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
+  stage("ground_response", Stage::ground, [&] { stages::run_ground_stage(c.ground); });
+  stage("postprocess", Stage::post, [&] { stages::run_post_stage(c.post); });
 
   read_ppv(dirs.post / "ppv.csv", res);
   const fs::path vsum = c.run_vehicle ? dirs.vehicle / "vehicle_summary.json" : c.forces_csv.parent_path() / "vehicle_summary.json";

@@ -84,10 +84,12 @@ std::vector<Layer> read_layers(const toml::node& node, const std::string& sectio
     if (!t) throw InputError(item, "expected a table", file, line_of(ln));
     Layer L;
     std::map<std::string, bool> seen;
+    std::map<std::string, int> lines;
     for (auto&& [k, v] : *t) {
       const std::string key(k.str());
       const std::string it = item + "." + key;
       seen[key] = true;
+      lines[key] = line_of(v);
       if (key == "name") {
         if (!v.is_string()) throw InputError(it, "expected a string", file, line_of(v));
         L.name = *v.value<std::string>();
@@ -129,6 +131,10 @@ std::vector<Layer> read_layers(const toml::node& node, const std::string& sectio
     if ((!soil || !last) && !(std::isfinite(L.thickness_m) && L.thickness_m > 0))
       throw InputError(item, "thickness_m must be positive and finite", file, line);
     L.moduli = moduli;
+    // The ground model's physics, with the line of the key at fault (the ground stage checks the same).
+    stages::check_layer(L, soil, [&](const std::string& field, const std::string& message) {
+      throw InputError(item + "." + field, message, file, lines.count(field) ? lines[field] : line);
+    });
     out.push_back(L);
   }
   if (soil && out.empty()) throw InputError(item0, "at least the half-space", file, line_of(node));
@@ -242,6 +248,10 @@ void RunCase::read_toml(const std::string& path) {
         }
       } else if ((sec == "road" || sec == "soil") && key == "layers") {
         (sec == "road" ? road_layers : soil_layers) = read_layers(n, sec, path);
+        auto& o = sec == "road" ? road_layer_origins : soil_layer_origins;
+        o.clear();
+        if (const auto* a = n.as_array())
+          for (const auto& ln : *a) o.push_back(fmt::format("{}:{}", path, line_of(ln)));
       } else if (sec == "receivers" && key == "distances_m") {
         if (n.is_string()) {
           receivers_m = *n.value<std::string>();

@@ -74,6 +74,7 @@ class RunCase {
   std::map<std::string, double> parameters;       // [vehicle.parameters]
   std::map<std::string, std::string> parameter_origins;
   std::optional<std::vector<Layer>> soil_layers, road_layers;  // unset: ground_response's defaults
+  std::vector<std::string> soil_layer_origins, road_layer_origins;  // "FILE:LINE" of each [[...layers]] table
   std::optional<std::string> receivers_m;         // "0:24" or "0,8,16"
   SensitivitySpec sensitivity;
   std::vector<std::string> ground_extra;          // ground_response options --KEY=VALUE (--ground-option; not in the file)

@@ -10,12 +10,14 @@
 #include <iostream>
 #include <malloc.h>
 #include <mutex>
+#include <optional>
 #include <sys/resource.h>
 #include <thread>
 #include <unistd.h>
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/interrupt.hpp"
+#include "roadvib/common/schema.hpp"
 
 namespace roadvib::pipeline {
 
@@ -122,7 +124,7 @@ StageRun call_stage(const std::string& name, const std::filesystem::path& log, c
   if (failure) {
     r.exit_code = 1;
     std::string what;
-    bool input = false;
+    std::optional<InputError> input;
     try {
       std::rethrow_exception(failure);
     } catch (const Interrupted&) {
@@ -130,16 +132,17 @@ StageRun call_stage(const std::string& name, const std::filesystem::path& log, c
       std::fflush(stdout);
       throw;  // an interrupt is not the stage's failure: the program stops as interrupted
     } catch (const InputError& e) {
-      what = e.what(), input = true, r.exit_code = 2;
+      input = e, r.exit_code = 2;
     } catch (const std::exception& e) {
       what = e.what();
     }
     std::printf(" FAILED\n");
     std::fflush(stdout);
     std::fprintf(stderr, "%s\n", tail_of(log, 3000).c_str());
-    const std::string msg = what + " (log: " + log.string() + ")";
-    if (input) throw InputError(name, msg);
-    throw std::runtime_error(name + ": " + msg);
+    // Bad input keeps its file, line and item (as the stage named it), the stage and the log added.
+    if (input) throw InputError(input->item(), message_of(*input) + " (" + name + "; log: " + log.string() + ")",
+                                input->file(), input->line());
+    throw std::runtime_error(name + ": " + what + " (log: " + log.string() + ")");
   }
   return r;
 }

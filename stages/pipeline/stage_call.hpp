@@ -21,7 +21,8 @@ struct StageRun {
 
 /// Runs `body` with its output appended to `log`. `progress` is the line shown on a terminal while it runs
 /// (the elapsed seconds are appended). A failure is rethrown naming the stage, after the end of its log is
-/// printed to stderr: an InputError as InputError(name, ...), anything else as std::runtime_error.
+/// printed to stderr: an InputError with its file, line and item, the stage's name and the log added to its
+/// message; anything else as std::runtime_error.
 StageRun call_stage(const std::string& name, const std::filesystem::path& log, const std::string& progress,
                     const std::function<void()>& body);
 

@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <fmt/format.h>
+#include <tuple>
 
 #include "registry.hpp"
 #include "roadvib/common/error.hpp"
@@ -10,6 +11,11 @@
 namespace roadvib::pipeline {
 
 namespace fs = std::filesystem;
+
+namespace {
+/// Every [vehicle.parameters] name is a parameter of the model (case_error with the line otherwise).
+void check_parameters(const RunCase& rc);
+}  // namespace
 
 StageCases::StageCases() {
   stages::vehicle_schema(vehicle_schema, vehicle);
@@ -34,6 +40,24 @@ fs::path case_path(const RunCase& rc, const std::string& id) {
   if (p.empty() || p.is_absolute()) return p;
   if (!rc.file.empty() && rc.origin(id).rfind(rc.file + ":", 0) == 0) p = fs::path(rc.file).parent_path() / p;
   return fs::absolute(p).lexically_normal();
+}
+
+InputError located(const RunCase& rc, const StageCases& c, Stage st, const InputError& e) {
+  if (!e.file().empty()) return e;
+  if (st == Stage::ground) {
+    // A layer of [[soil.layers]] / [[road.layers]]: named with the line of its table.
+    for (const auto& [flag, id, origins] : {std::tuple{"--soil layer ", "soil.layers ", &rc.soil_layer_origins},
+                                            std::tuple{"--road layer ", "road.layers ", &rc.road_layer_origins}}) {
+      if (e.item().rfind(flag, 0) != 0) continue;
+      const std::string n = e.item().substr(std::string(flag).size());
+      const auto k = std::size_t(std::atoi(n.c_str()));
+      std::string file;
+      int line = 0;
+      if (k >= 1 && k <= origins->size() && split_origin((*origins)[k - 1], file, line))
+        return InputError(id + n, message_of(e), file, line);
+    }
+  }
+  return c.schema(st).located(e, true);
 }
 
 std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs) {
@@ -66,7 +90,7 @@ std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs
     if (!k) throw InputError("--ground-option " + raw, "ground_response has no option " + flag_of(key));
     if (eq == std::string::npos && k->type != KeyType::boolean)
       throw InputError("--ground-option " + raw, "expected " + flag_of(key) + "=VALUE");
-    c->ground_schema.set_text(key, eq == std::string::npos ? "true" : t.substr(eq + 1), "ground_response " + flag_of(key));
+    c->ground_schema.set_text(key, eq == std::string::npos ? "true" : t.substr(eq + 1), "--ground-option=" + flag_of(key));
   }
   c->vehicle.out = dirs.vehicle.string();
   c->run_vehicle = !rc.has("vehicle.contact_forces_csv");
@@ -92,7 +116,30 @@ void check_case(const RunCase& rc) {
     if (fs::is_directory(p, ec)) case_error(rc, id, "'" + p.string() + "' is a directory, expected a CSV file");
     if (!fs::is_regular_file(p, ec)) case_error(rc, id, "no such file '" + p.string() + "'");
   }
-  if (rc.parameters.empty()) return;
+  if (!rc.parameters.empty()) check_parameters(rc);
+  // Every stage's own checks of its case, before the first stage runs (the folders are placeholders).
+  const auto c = stage_cases(rc, {"DIR/vehicle", "DIR/ground", "DIR/post"});
+  try {
+    if (c->run_vehicle) stages::check_vehicle_case(c->vehicle, c->origin);
+  } catch (const InputError& e) {
+    throw located(rc, *c, Stage::vehicle, e);
+  }
+  try {
+    stages::check_ground_case(c->ground);
+  } catch (const InputError& e) {
+    throw located(rc, *c, Stage::ground, e);
+  }
+  try {
+    // receivers.csv samples every output_dt_s rounded to whole steps: every 2/3 of it at the finest.
+    stages::check_post_case(c->post, c->ground.output_dt > 0 ? 1.5 / c->ground.output_dt : 0.0);
+  } catch (const InputError& e) {
+    throw located(rc, *c, Stage::post, e);
+  }
+}
+
+namespace {
+
+void check_parameters(const RunCase& rc) {
   const std::string model = rc.has("vehicle.model") ? rc.text("vehicle.model") : stages::VehicleStageCase().vehicle.model;
   std::unique_ptr<vehicle::MultibodyModel> m;
   try {
@@ -112,5 +159,7 @@ void check_case(const RunCase& rc) {
                            model, model));
   }
 }
+
+}  // namespace
 
 }  // namespace roadvib::pipeline

@@ -47,7 +47,15 @@ std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs
 [[noreturn]] void case_error(const RunCase& rc, const std::string& id, const std::string& message);
 
 /// Checks before any stage runs: the contact-force file of a re-run and the obstacle profile exist, every
-/// [vehicle.parameters] name is a parameter of the model, the ground route is one that runs.
+/// [vehicle.parameters] name is a parameter of the model, the ground route is one that runs, and every stage's
+/// own checks of its case (stages::check_vehicle_case, check_ground_case, check_post_case: the layers'
+/// physics, the receivers, the resolution, the filters, ...), each error naming the key where the case file
+/// or the command line set it.
 void check_case(const RunCase& rc);
+
+/// `e`, thrown by stage `st` of the run of `rc` (naming a stage option, "--fmax-hz", "--soil layer 2"), named
+/// as the user gave the key: FILE:LINE and its whole-run place ("ground.fmax_hz", "soil.layers 2"), or the
+/// command-line option that set it.
+InputError located(const RunCase& rc, const StageCases& c, Stage st, const InputError& e);
 
 }  // namespace roadvib::pipeline

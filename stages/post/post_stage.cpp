@@ -107,9 +107,40 @@ void post_schema(Schema& s, PostCase& c) {
   s.add("pad_pow2", c.pad_pow2, "zero-pad the spectra to a power of two");
 }
 
+void check_post_case(const PostCase& c, double max_fs_hz) {
+  if (c.receivers.empty()) throw InputError("--receivers", "required (the receiver histories CSV)");
+  if (c.out.empty()) throw InputError("--out", "required (the output directory)");
+  const auto& o = c.options;
+  if (o.highpass_hz < 0) throw InputError("--highpass-hz", "must not be negative (0: no high-pass)");
+  if (o.lowpass_hz < 0) throw InputError("--lowpass-hz", "must not be negative (0: no low-pass)");
+  if (o.highpass_hz > 0 && (o.highpass_order < 1 || o.highpass_order > 16))
+    throw InputError("--highpass-order", fmt::format("must be 1..16, got {}", o.highpass_order));
+  if (o.lowpass_hz > 0 && (o.lowpass_order < 1 || o.lowpass_order > 16))
+    throw InputError("--lowpass-order", fmt::format("must be 1..16, got {}", o.lowpass_order));
+  if (o.lowpass_hz > 0 && o.highpass_hz > 0 && o.lowpass_hz <= o.highpass_hz)
+    throw InputError("--lowpass-hz", fmt::format("must lie above the high-pass corner {:g} Hz, got {:g} Hz", o.highpass_hz,
+                                                 o.lowpass_hz));
+  if (max_fs_hz > 0)
+    for (const auto& [flag, f] : {std::pair{"--highpass-hz", o.highpass_hz}, std::pair{"--lowpass-hz", o.lowpass_hz}})
+      if (f >= 0.5 * max_fs_hz)
+        throw InputError(flag, fmt::format("must be below the Nyquist frequency of the receiver histories (at most {:g} Hz), "
+                                           "got {:g} Hz", 0.5 * max_fs_hz, f));
+  if (c.distances != "auto") {
+    std::stringstream ss(c.distances);
+    for (std::string part; std::getline(ss, part, ',');) {
+      try {
+        std::size_t used = 0;
+        (void)std::stod(part, &used);
+        if (part.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(part);
+      } catch (const std::exception&) {
+        throw InputError("--distances-m", "not a number: '" + part + "'");
+      }
+    }
+  }
+}
+
 void run_post_stage(const PostCase& c) {
-    if (c.receivers.empty()) throw InputError("--receivers", "required (the receiver histories CSV)");
-    if (c.out.empty()) throw InputError("--out", "required (the output directory)");
+    check_post_case(c);
     // Everything is read and computed before the output directory exists: bad input leaves nothing.
     const Table t = read_csv(c.receivers);
     post::PostOptions po = c.options;

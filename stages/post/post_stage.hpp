@@ -19,6 +19,12 @@ struct PostCase {
 /// Binds every key of the post-processing stage to `c`.
 void post_schema(Schema& s, PostCase& c);
 
+/// The checks of `c` that need no receiver histories: the files named, the filters' corners and orders (a
+/// low-pass above the high-pass), the distances' form; with `max_fs_hz` (an upper bound of the histories'
+/// sampling rate, known before they exist: the pipeline's), the corners below its Nyquist frequency.
+/// InputError naming the option ("--highpass-hz"). run_post_stage calls it first.
+void check_post_case(const PostCase& c, double max_fs_hz = 0);
+
 /// Reads c.receivers and writes the results into c.out (everything is computed before the folder exists).
 void run_post_stage(const PostCase& c);
 

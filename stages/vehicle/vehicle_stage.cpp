@@ -71,25 +71,40 @@ std::string model_parameter_list(const std::string& model) {
   return out;
 }
 
-void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
+namespace {
+
+/// The vehicle case of `c` with its roughness options applied (InputError naming the option).
+vehicle::VehicleCase with_roughness(const VehicleStageCase& c, const vehicle::MultibodyModel& model) {
   vehicle::VehicleCase vc = c.vehicle;
   require(!c.out.empty(), "--out", "an output directory is required");
-  auto model = models::make_model(vc.model);
   if (!c.roughness_class.empty()) {
     road::RoughnessSpec rs = c.roughness;
     if (c.roughness_class.size() != 1) throw InputError("--roughness-class", "expected one letter A..H");
     rs.iso_class = c.roughness_class[0];
     if (c.roughness_seed) rs.seed = static_cast<std::uint64_t>(*c.roughness_seed);
     // "auto": one track under every wheel for a planar model, two coherent tracks for a 3D model.
-    const bool three_d = !vehicle::wheel_layout(*model, std::nullopt).planar;
+    const bool three_d = !vehicle::wheel_layout(model, std::nullopt).planar;
     try {
       rs.tracks = road::roughness_tracks_from(c.roughness_tracks, three_d);
     } catch (const InputError& e) {
-      // The road layer names its field; the user wrote the option. what() is "ITEM: MESSAGE" (no file).
-      throw InputError("--roughness-tracks", std::string(e.what()).substr(e.item().size() + 2));
+      // The road layer names its field; the user wrote the option.
+      throw InputError("--roughness-tracks", message_of(e));
     }
     vc.road.roughness = rs;
   }
+  return vc;
+}
+
+}  // namespace
+
+void check_vehicle_case(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
+  auto model = models::make_model(c.vehicle.model);
+  (void)vehicle::prepare_vehicle(*model, with_roughness(c, *model), origin);
+}
+
+void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
+  auto model = models::make_model(c.vehicle.model);
+  const vehicle::VehicleCase vc = with_roughness(c, *model);
   // The generated model with the case applied and checked: nothing is written before this.
   auto prepared = vehicle::prepare_vehicle(*model, vc, origin);
   auto result = vehicle::run_vehicle(*prepared.system, prepared.run);

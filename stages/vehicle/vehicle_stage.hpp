@@ -26,6 +26,12 @@ struct VehicleStageCase {
 /// Binds every key of the vehicle stage to `c`.
 void vehicle_schema(Schema& s, VehicleStageCase& c);
 
+/// Every check of `c` before the vehicle step runs (the model, its parameters, the speed, the obstacle and
+/// its profile file, the roughness, the step sizes): the case applied to the model and checked, nothing run.
+/// InputError naming the option ("--settle-s"; Schema::located names a case file's key). run_vehicle_stage
+/// makes the same checks first; the pipeline calls it before its first stage.
+void check_vehicle_case(const VehicleStageCase& c, const vehicle::ItemOrigin& origin = {});
+
 /// Runs the vehicle step and writes contact_forces.csv, body_motion.csv, parameters.csv, modes.csv,
 /// vehicle_summary.json, resolved_case.toml and contact_forces.png into c.out (staged: nothing is left
 /// behind by a failure). `origin` names where model parameters were set ("parameters.NAME" -> "FILE:LINE").

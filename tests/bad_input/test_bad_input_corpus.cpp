@@ -1,7 +1,8 @@
 // The bad-input corpus: every row of corpus.tsv run as its own test. Each case writes its input files into a
 // scratch folder, runs the program, and checks the exit code (program.hpp: 2 for bad input, 1 for a failure
-// during the run), that the message holds every expected word, and that the output directory (@OUT@) does
-// not exist afterwards: a refused run leaves nothing behind.
+// during the run), that the message holds every expected word, that no stage of a whole run started (bad
+// input is refused before the first stage), and that the output directory (@OUT@) does not exist
+// afterwards: a refused run leaves nothing behind.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -87,6 +88,8 @@ TEST_P(BadInput, RefusedWithItsMessageAndNothingWritten) {
   ASSERT_TRUE(WIFEXITED(status)) << "status " << status << "\n" << output;
   EXPECT_EQ(WEXITSTATUS(status), r.exit_code) << args << "\n" << output;
   for (const auto& w : r.words) EXPECT_NE(output.find(w), std::string::npos) << "missing '" << w << "' in:\n" << output;
+  // Refused before any long computation: a whole run (validation, sensitivity) before its first stage.
+  EXPECT_EQ(output.find("stage 1/"), std::string::npos) << "a stage ran before the refusal:\n" << output;
   EXPECT_FALSE(fs::exists(out)) << out << " was written";
   fs::remove_all(dir);
 }

@@ -1,7 +1,8 @@
 // End to end on a tiny model: validation writes every stage's files and summary.json with the
 // contract keys; re-running ground_response from its resolved case.toml and postprocess from the ground's
-// receivers.csv reproduces the pipeline's files byte for byte; a bad option of a stage fails the pipeline
-// naming the stage, and nothing is left in the output directory.
+// receivers.csv reproduces the pipeline's files byte for byte; a bad option of a stage is refused before the
+// first stage (or, found by the stage only, fails it naming the stage), and nothing is left in the output
+// directory.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "../support/files.hpp"
@@ -89,10 +91,18 @@ TEST(Pipeline, StagesWriteTheirFilesAndRerunAloneExactly) {
 }
 
 TEST(Pipeline, AFailingStageLeavesNothing) {
-  const fs::path out = fs::temp_directory_path() / "roadvib_pipeline_bad";
+  const fs::path out = fs::temp_directory_path() / ("roadvib_pipeline_bad_" + std::to_string(::getpid()));
   fs::remove_all(out);
   std::string output;
-  EXPECT_NE(run(std::string(VALIDATION_EXE) + kTiny + " --ground-option=--patch-width-m=-1 --out " + out.string(), output), 0);
-  EXPECT_NE(output.find("ground_response"), std::string::npos) << output;
+  // A bad ground option is refused before the first stage, naming the option as written.
+  EXPECT_EQ(WEXITSTATUS(run(std::string(VALIDATION_EXE) + kTiny + " --ground-option=--patch-width-m=-1 --out " + out.string(), output)), 2);
+  EXPECT_NE(output.find("--ground-option=--patch-width-m: must be > 0"), std::string::npos) << output;
+  EXPECT_EQ(output.find("stage 1/"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(out));
+  // What only the ground stage can find (the force file's reach) fails that stage, naming it and the option.
+  EXPECT_EQ(WEXITSTATUS(run(std::string(VALIDATION_EXE) + kTiny + " --ground-option=--green-x-max-m=0.5 --out " + out.string(), output)), 2);
+  EXPECT_NE(output.find("--ground-option=--green-x-max-m: 0.5 m is shorter than this run needs"), std::string::npos) << output;
+  EXPECT_NE(output.find("(ground_response; log: "), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(out));
 }
+

@@ -14,6 +14,8 @@
 #include <variant>
 #include <vector>
 
+#include "roadvib/common/error.hpp"
+
 namespace CLI {
 class App;
 class Option;
@@ -104,6 +106,12 @@ class Schema {
   /// A Markdown table of the keys (key, whole-run place, type, default, help).
   std::string reference_markdown() const;
 
+  /// `e` (thrown by the stage's checks, naming an option: "--fmax-hz", "--soil layer 2") named as the user
+  /// gave the key: set in a case file, "FILE:LINE: KEY: ..." (the stage key, or with `whole_run` the key's
+  /// whole-run place "ground.fmax_hz"); set by another option, that option; left at its default, the option
+  /// (the whole-run place with `whole_run`). Other errors are returned unchanged.
+  InputError located(const InputError& e, bool whole_run = false) const;
+
  private:
   struct Entry;
   void push(KeyInfo info, std::unique_ptr<Entry> e);
@@ -112,7 +120,7 @@ class Schema {
                 const std::string& what);
   Entry& entry(const std::string& key);
   const Entry& entry(const std::string& key) const;
-  std::string stage_, section_, case_file_;
+  std::string stage_, section_, case_file_, case_table_;
   std::vector<KeyInfo> info_;
   std::vector<std::unique_ptr<Entry>> entries_;
   struct Table {
@@ -148,5 +156,10 @@ std::string resolved_case_toml(const std::string& stage, const std::string& sect
 
 /// Parses a finite number (or, with allow_inf, "inf"); throws InputError(item, ...) otherwise.
 double parse_number(const std::string& text, const std::string& item, bool allow_inf = false);
+
+/// What an InputError says after its "FILE:LINE: ITEM: " prefix.
+std::string message_of(const InputError& e);
+/// "FILE:LINE" split into the file and the line; false for anything else (an option, a name).
+bool split_origin(const std::string& origin, std::string& file, int& line);
 
 }  // namespace roadvib
