@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
       std::printf("scenario %zu/%zu %s: %s at %g km/h\n", i + 1, plan.size(), p.name.c_str(), p.obstacle_type.c_str(),
                   p.speed_km_h);
       std::fflush(stdout);
-      const StageDirs d{dir->file(p.name + "/vehicle"), dir->file(p.name + "/ground"), dir->file(p.name + "/post")};
+      const StageDirs d = stage_dirs(*dir, p.name + "/");
       res.push_back(run_pipeline(p.rc, d, log, "  "));
       const auto rcase = resolve_case(p.rc, "sensitivity (scenario " + p.name + ")", *res.back().cases);
       std::ofstream(dir->file(p.name + "/resolved_case.toml")) << rcase.toml;
@@ -266,9 +266,8 @@ int main(int argc, char** argv) {
     }
     const auto rbase = resolve_case(base, "sensitivity", *res[fill].cases, no_fill, &ran);
     std::ofstream(dir->file("resolved_case.toml")) << rbase.toml;
-    const std::string staging = dir->file("pipeline.log").parent_path().string();
     dir->commit();
-    for (const auto& p : plan) fix_staged_paths(dir->dir() / p.name, staging, dir->dir().string());
+    for (const auto& p : plan) fix_staged_paths(*dir, p.name);
 
     // The PPV table.
     std::printf("\nPPV_z = max |v_z| (free field, mm/s)\n  distance");

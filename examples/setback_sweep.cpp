@@ -274,7 +274,7 @@ int main(int argc, char** argv) {
       std::printf("scenario %zu/%zu %s: %s at %g km/h\n", i + 1, plan.size(), p.name.c_str(), p.vehicle.c_str(),
                   p.speed_km_h);
       std::fflush(stdout);
-      const StageDirs d{dir->file(p.name + "/vehicle"), dir->file(p.name + "/ground"), dir->file(p.name + "/post")};
+      const StageDirs d = stage_dirs(*dir, p.name + "/");
       res.push_back(run_pipeline(p.rc, d, log, "  "));
       const auto rcase = resolve_case(p.rc, "setback_sweep (scenario " + p.name + ")", *res.back().cases);
       std::ofstream(dir->file(p.name + "/resolved_case.toml")) << rcase.toml;
@@ -413,9 +413,8 @@ int main(int argc, char** argv) {
     s["peak_memory_mb"] = total_mb;
     s["warnings"] = warnings;
     std::ofstream(dir->file("summary.json")) << s.dump(2) << "\n";
-    const std::string staging = dir->file("pipeline.log").parent_path().string();
     dir->commit();
-    for (const auto& p : plan) fix_staged_paths(dir->dir() / p.name, staging, dir->dir().string());
+    for (const auto& p : plan) fix_staged_paths(*dir, p.name);
 
     // The setback table.
     std::printf("\nSetback distance (m) from the vehicle's centre line beyond which the free-field vector PPV stays "

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     }
     check_case(rc);  // before anything is written
     auto dir = open_output(rc);
-    const StageDirs dirs{dir->file("vehicle"), dir->file("ground"), dir->file("post")};
+    const StageDirs dirs = stage_dirs(*dir);
     const double fmax = std::stod(rc.text("ground.fmax_hz"));
     std::printf("validation: %s; ground resolution %g Hz%s; the soil, road and truck data are REPRESENTATIVE "
                 "(shared/reference/validation-case.md) unless the case sets them, not measured\n",
@@ -93,9 +93,8 @@ int main(int argc, char** argv) {
     s["warnings"] = r.warnings;
     std::ofstream(dir->file("summary.json")) << s.dump(2) << "\n";
     std::ofstream(dir->file("resolved_case.toml")) << resolved.toml;
-    const std::string staging = dirs.vehicle.parent_path().string();
     dir->commit();
-    fix_staged_paths(dir->dir(), staging, dir->dir().string());
+    fix_staged_paths(*dir);
 
     std::printf("\n  distance  PPV_x    PPV_y    PPV_z    PPV_vector  f_dom   DIN 4150-3 dwellings\n"
                 "  (free field, mm/s; f_dom in Hz; the DIN 4150-3 values apply at building foundations, mm/s)\n");

@@ -66,6 +66,18 @@ namespace {
 
 int node_line(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
+/// A path read from the case file `case_file`: a relative one is taken from the case file's folder.
+std::string relative_to_case(const std::string& p, const std::string& case_file) {
+  if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
+  return (std::filesystem::path(case_file).parent_path() / p).lexically_normal().string();
+}
+
+/// A path as the resolved case writes it: absolute, so that the case runs the same from any folder.
+std::string absolute_path(const std::string& p) {
+  if (p.empty()) return p;
+  return std::filesystem::absolute(p).lexically_normal().string();
+}
+
 const char* type_word(KeyType t) {
   switch (t) {
     case KeyType::number: return "a number";
@@ -188,6 +200,11 @@ ROADVIB_SCHEMA_ADD(std::string)
 ROADVIB_SCHEMA_ADD(bool)
 ROADVIB_SCHEMA_ADD(std::optional<double>)
 #undef ROADVIB_SCHEMA_ADD
+
+void Schema::add_path(const std::string& key, std::string& value, const std::string& help, const std::string& case_id) {
+  add(key, value, help, case_id);
+  info_.back().path = true;
+}
 
 void Schema::add_text(const std::string& key, const std::string& help,
                       std::function<void(const std::string&, const std::string&)> parse, std::function<std::string()> format,
@@ -424,7 +441,8 @@ void Schema::apply_toml(const std::string& path, const std::string& table) {
       e.origin = fmt::format("{}:{}", path, line);
       continue;
     }
-    const Value v = read_toml_value(&node, info->type, item, path);
+    Value v = read_toml_value(&node, info->type, item, path);
+    if (info->path) v = relative_to_case(std::get<std::string>(v), path);
     try {
       e.set(v, item);
     } catch (const InputError& err) {
@@ -492,7 +510,8 @@ std::string Schema::to_toml(const std::string& table) const {
     if (e.toml_text)
       s << info_[i].key << " = " << e.toml_text() << "\n";
     else if (auto v = e.get())
-      s << info_[i].key << " = " << toml_value(*v) << "\n";
+      s << info_[i].key << " = "
+        << toml_value(info_[i].path ? Value(absolute_path(std::get<std::string>(*v))) : *v) << "\n";
   }
   for (const auto& e : entries_)
     if (e->toml_lines) s << e->toml_lines(table.empty() ? "" : table + ".");
@@ -564,7 +583,7 @@ std::string Schema::reference_markdown() const {
   };
   for (const auto& k : info_)
     s << "| `" << k.key << "` | " << (k.case_id.empty() ? "-" : "`" + k.case_id + "`") << " | "
-      << (k.structured ? "text (structured)" : type_word(k.type)) << " | "
+      << (k.structured ? "text (structured)" : k.path ? "a path" : type_word(k.type)) << " | "
       << (k.default_text.empty() ? "-" : "`" + cell(k.default_text) + "`") << " | " << cell(k.help) << " |\n";
   if (table_) s << "| `[" << table_->key << "]` | - | table of numbers | - | " << cell(table_->help) << " |\n";
   return s.str();

@@ -51,7 +51,7 @@ struct Options {
 int main(int argc, char** argv) {
   Options o;
   Schema opts("lamb", "lamb");
-  opts.add("out", o.out, "output directory (required)");
+  opts.add_path("out", o.out, "output directory (required)");
   opts.add("cs_m_s", o.cs, "shear wave speed of the homogeneous half-space, m/s");
   opts.add("cp_m_s", o.cp, "compression wave speed, m/s");
   opts.add("rho_kg_m3", o.rho, "density, kg/m^3");

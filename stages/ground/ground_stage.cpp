@@ -53,9 +53,9 @@ std::vector<double> parse_distances(const std::string& text, const std::string& 
 std::string receiver_name(double d) { return fmt::format("d{:g}m", d + 0.0); }
 
 void ground_schema(Schema& s, GroundCase& c) {
-  s.add("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
-  s.add("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
-  s.add("out", c.out, "output directory (required)", "-");
+  s.add_path("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
+  s.add_path("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
+  s.add_path("out", c.out, "output directory (required)", "-");
   s.add_text("receivers_m", "receiver distances from the vehicle's centre line, m (receiver at y = -d: negative d on the "
              "+y side): list \"-8,0,8,16\" or range \"0:24\" (every metre)",
              [&c](const std::string& t, const std::string& item) { (void)parse_distances(t, item), c.receivers = t; },
@@ -79,7 +79,7 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("method", c.method,
         "direct (the moving-load run) | green (convolution with the Green's functions of the wheel tracks, computed "
         "once per ground and track and cached: the road and soil are invariant along x)");
-  s.add("green_cache", c.green_cache,
+  s.add_path("green_cache", c.green_cache,
         "folder of the Green's functions' cache (empty: $ROADVIB_GREEN_CACHE, else $XDG_CACHE_HOME/roadvib/green, else "
         "~/.cache/roadvib/green)", "ground.green_cache");
   s.add("green_compute", c.green_compute,

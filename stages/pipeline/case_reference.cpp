@@ -22,7 +22,11 @@ std::string case_reference_markdown() {
        "`[[soil.layers]]` (`thickness_m` (`inf` for the soil's half-space), either `cs_m_s` and `cp_m_s` or `E_Pa` "
        "and `nu`, `rho_kg_m3`, soil `eta`; optional `name`), `receivers.distances_m` (an array of distances or a "
        "range string \"0:24\"), `[sensitivity]` (`sweep_speeds_km_h`, `[[sensitivity.scenarios]]` with `name`, "
-       "`speed_km_h`, `obstacle = {...}`).\n\n";
+       "`speed_km_h`, `obstacle = {...}`).\n\n"
+       "Paths (type `path`): a relative path in a case file, whole-run or stage, is relative to the folder of that "
+       "case file (`[output] dir` included); on the command line, to the working directory. The resolved cases a "
+       "run writes (`resolved_case.toml`, each stage's `case.toml` / `resolved_case.toml`) hold absolute paths, so "
+       "that `--case` on them reproduces the run from any working directory.\n\n";
   std::string section = "-";
   const char* stage_name[] = {"pipeline", "truck_over_bump", "ground_response", "postprocess"};
   for (const char* sec : {"", "vehicle", "obstacle", "road", "soil", "ground", "receivers", "post", "output"}) {
@@ -33,7 +37,8 @@ std::string case_reference_markdown() {
     o << "| key | type | stage key | meaning |\n|---|---|---|---|\n";
     for (const auto& s : settings()) {
       if (s.section != sec) continue;
-      const char* type = s.type == ValueType::number    ? "number"
+      const char* type = s.path                         ? "path"
+                         : s.type == ValueType::number    ? "number"
                          : s.type == ValueType::integer ? "integer"
                          : s.type == ValueType::boolean ? "boolean"
                                                         : "string";

@@ -17,7 +17,7 @@ void add_keys(std::vector<Setting>& out, const Schema& s, Stage stage) {
     if (k.case_id.empty() || k.structured) continue;
     const auto dot = k.case_id.find('.');
     const std::string section = dot == std::string::npos ? "" : k.case_id.substr(0, dot);
-    out.push_back({section, k.case_id.substr(dot == std::string::npos ? 0 : dot + 1), k.type, stage, k.key, k.help});
+    out.push_back({section, k.case_id.substr(dot == std::string::npos ? 0 : dot + 1), k.type, stage, k.key, k.help, k.path});
   }
 }
 
@@ -25,10 +25,10 @@ std::vector<Setting> make_settings() {
   std::vector<Setting> out = {
       {"", "roadvib_version", ValueType::text, Stage::none, "", "version that wrote a resolved case (informative)"},
       {"vehicle", "contact_forces_csv", ValueType::text, Stage::none, "",
-       "re-run from this contact_forces.csv instead of running the vehicle step"},
+       "re-run from this contact_forces.csv instead of running the vehicle step", true},
       {"ground", "route", ValueType::text, Stage::none, "",
        "ground route: box (spectral elements on a box; the only route that takes the moving tyre loads today)"},
-      {"output", "dir", ValueType::text, Stage::none, "", "output directory"}};
+      {"output", "dir", ValueType::text, Stage::none, "", "output directory", true}};
   stages::VehicleStageCase vc;
   Schema vs("truck_over_bump", "vehicle");
   stages::vehicle_schema(vs, vc);

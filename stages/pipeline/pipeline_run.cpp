@@ -113,7 +113,7 @@ std::unique_ptr<OutputDir> open_output(const RunCase& rc) {
   if (!rc.has("output.dir") || rc.text("output.dir").empty())
     throw InputError("--out", "an output directory is required (--out DIR or [output] dir = ...)");
   try {
-    return std::make_unique<OutputDir>(rc.text("output.dir"));
+    return std::make_unique<OutputDir>(case_relative_path(rc, "output.dir"));
   } catch (const InputError& e) {
     std::string m = e.what();
     if (m.rfind("--out: ", 0) == 0) m = m.substr(7);
@@ -134,6 +134,25 @@ json din4150_guidelines(const std::vector<double>& f_hz) {
     g[post::building_class_name(cls)] = v;
   }
   return g;
+}
+
+namespace {
+/// `p` absolute, normalised, without a trailing separator.
+fs::path absolute_folder(const fs::path& p) {
+  fs::path a = fs::absolute(p).lexically_normal();
+  if (!a.has_filename() && a.has_relative_path()) a = a.parent_path();
+  return a;
+}
+}  // namespace
+
+StageDirs stage_dirs(OutputDir& dir, const std::string& sub) {
+  return {absolute_folder(dir.file(sub + "vehicle")), absolute_folder(dir.file(sub + "ground")),
+          absolute_folder(dir.file(sub + "post"))};
+}
+
+void fix_staged_paths(const OutputDir& dir, const std::string& sub) {
+  const fs::path final_dir = absolute_folder(dir.dir());
+  fix_staged_paths(final_dir / sub, absolute_folder(dir.staging()).string(), final_dir.string());
 }
 
 void fix_staged_paths(const fs::path& folder, const std::string& staging, const std::string& final_dir) {

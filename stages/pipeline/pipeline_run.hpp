@@ -43,9 +43,15 @@ std::unique_ptr<OutputDir> open_output(const RunCase& rc);
 /// frequency, per building class, beside which the free-field PPV is reported (null below 1 Hz).
 nlohmann::json din4150_guidelines(const std::vector<double>& dominant_frequency_hz);
 
+/// The stage folders of one run in `dir`'s staging area, under `sub` ("" or "SCENARIO/"): absolute paths, so
+/// that the stages' resolved cases name their files from any working directory.
+StageDirs stage_dirs(OutputDir& dir, const std::string& sub = {});
+
 /// The stages' resolved cases name the files as they were during the run (in the staging folder): after
 /// OutputDir::commit, point them at their final places so that each stage can be re-run alone.
 /// `folder`: the final folder holding vehicle/, ground/, post/; every `staging` prefix becomes `final_dir`.
 void fix_staged_paths(const std::filesystem::path& folder, const std::string& staging, const std::string& final_dir);
+/// The same for the stage folders under `sub` of `dir` after its commit (absolute staging and final folders).
+void fix_staged_paths(const OutputDir& dir, const std::string& sub = {});
 
 }  // namespace roadvib::pipeline

@@ -51,7 +51,7 @@ ResolvedCase resolve_case(const RunCase& rc, const std::string& program, const S
       }
       std::optional<Value> v;
       if (rc.has(id)) v = rc.values.at(id);
-      if (v && (st.key == "profile_csv" || st.key == "contact_forces_csv")) v = case_path(rc, id).string();
+      if (v && st.path) v = case_path(rc, id).string();  // absolute: the case runs the same from any folder
       if (!v && st.stage != Stage::none && !no_fill.count(id)) v = cases.schema(st.stage).value(st.stage_key);
       if (!v && id == "ground.route") v = std::string("box");
       if (v)

@@ -27,6 +27,7 @@ struct Setting {
   ValueType type;
   Stage stage;
   std::string stage_key, help;
+  bool path = false;  // a file or folder: relative in the case file means relative to the case file's folder
   std::string id() const { return section.empty() ? key : section + "." + key; }
 };
 

@@ -35,11 +35,16 @@ void case_error(const RunCase& rc, const std::string& id, const std::string& mes
   throw InputError(o.empty() ? id : o, message);  // set on the command line: name the option
 }
 
-fs::path case_path(const RunCase& rc, const std::string& id) {
+fs::path case_relative_path(const RunCase& rc, const std::string& id) {
   fs::path p = rc.text(id);
   if (p.empty() || p.is_absolute()) return p;
   if (!rc.file.empty() && rc.origin(id).rfind(rc.file + ":", 0) == 0) p = fs::path(rc.file).parent_path() / p;
-  return fs::absolute(p).lexically_normal();
+  return p.lexically_normal();
+}
+
+fs::path case_path(const RunCase& rc, const std::string& id) {
+  const fs::path p = case_relative_path(rc, id);
+  return p.empty() ? p : fs::absolute(p).lexically_normal();
 }
 
 InputError located(const RunCase& rc, const StageCases& c, Stage st, const InputError& e) {
@@ -65,7 +70,7 @@ std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs
   for (const auto& s : settings()) {
     if (s.stage == Stage::none || !rc.has(s.id())) continue;
     Value v = rc.values.at(s.id());
-    if (s.key == "profile_csv") v = case_path(rc, s.id()).string();
+    if (s.path) v = case_path(rc, s.id()).string();
     const std::string origin = rc.origin(s.id());
     try {
       c->schema(s.stage).set(s.stage_key, v, origin.empty() ? s.id() : origin);

@@ -37,8 +37,11 @@ struct StageCases {
   const Schema& schema(Stage s) const { return const_cast<StageCases*>(this)->schema(s); }
 };
 
-/// A path key of the case: relative paths in a case file are relative to that file's folder.
+/// A path key of the case: relative paths in a case file are relative to that file's folder (on the command
+/// line, to the working directory); absolute.
 std::filesystem::path case_path(const RunCase& rc, const std::string& id);
+/// The same, relative to the working directory when the key is (messages name it as the user would).
+std::filesystem::path case_relative_path(const RunCase& rc, const std::string& id);
 
 /// The stage cases of `rc` writing into `dirs`; keys the case leaves unset keep the stage's default.
 std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs);

@@ -97,8 +97,8 @@ void plot_receiver(const std::filesystem::path& png, const PostResult& r, const 
 }  // namespace
 
 void post_schema(Schema& s, PostCase& c) {
-  s.add("receivers", c.receivers, "receiver histories CSV (t_s, NAME_vx_m_s, NAME_vy_m_s, NAME_vz_m_s, ...)", "-");
-  s.add("out", c.out, "output directory", "-");
+  s.add_path("receivers", c.receivers, "receiver histories CSV (t_s, NAME_vx_m_s, NAME_vy_m_s, NAME_vz_m_s, ...)", "-");
+  s.add_path("out", c.out, "output directory", "-");
   s.add("highpass_hz", c.options.highpass_hz, "high-pass corner (zero-phase Butterworth, -3 dB after both passes), Hz; 0: none");
   s.add("highpass_order", c.options.highpass_order, "high-pass order of each pass (1..16)");
   s.add("lowpass_hz", c.options.lowpass_hz, "optional low-pass corner, Hz; 0: none");

@@ -16,7 +16,7 @@ namespace roadvib::stages {
 
 void vehicle_schema(Schema& s, VehicleStageCase& c) {
   auto& vc = c.vehicle;
-  s.add("out", c.out, "output directory", "-");
+  s.add_path("out", c.out, "output directory", "-");
   s.add("model", vc.model, "vehicle model (" + model_names_text() + "; truck_over_bump --list-models describes them)");
   s.add("tyre", vc.tyre, "tyre model: point (point follower), disc (rolling rigid disc), cam (tandem elliptical cams)");
   s.add("speed_kmh", vc.speed_kmh, "constant forward speed, km/h", "speed_km_h");
@@ -28,7 +28,7 @@ void vehicle_schema(Schema& s, VehicleStageCase& c) {
   s.add("flat_m", vc.road.flat_m, "trapezoid: flat top length, m", "obstacle.flat_m");
   s.add("ramp_down_m", vc.road.ramp_down_m, "trapezoid: falling ramp length, m", "obstacle.ramp_down_m");
   s.add("x_start_m", vc.road.x_start_m, "where the obstacle starts, m", "obstacle.x_start_m");
-  s.add("profile_csv", vc.road.csv_path,
+  s.add_path("profile_csv", vc.road.csv_path,
         "obstacle csv: file with columns x_m,z_m (every wheel) or x_m,z_left_m,z_right_m (wheels with y > 0, y < 0)",
         "obstacle.profile_csv");
   s.add("obstacle_y_from_m", vc.road.y_from_m,

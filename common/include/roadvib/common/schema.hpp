@@ -34,6 +34,7 @@ struct KeyInfo {
   KeyType type = KeyType::text;
   std::string help, default_text;  // default_text: the value at registration ("" for an unset optional)
   bool structured = false;         // a text form of a structured value (layers, lists): TOML arrays in the whole run
+  bool path = false;               // a file or folder: relative in a case file means relative to that file's folder
 };
 
 class Schema {
@@ -52,6 +53,9 @@ class Schema {
   void add(const std::string& key, bool& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, std::optional<double>& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, unsigned& value, const std::string& help, const std::string& case_id = {});
+  /// A file or folder path. A relative path in a case file is relative to the case file's folder (on the
+  /// command line, to the working directory); the resolved case (to_toml) writes it absolute.
+  void add_path(const std::string& key, std::string& value, const std::string& help, const std::string& case_id = {});
   /// Lists: TOML arrays; "a,b,c" on the command line.
   void add(const std::string& key, std::vector<double>& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, std::vector<std::string>& value, const std::string& help,
