@@ -159,6 +159,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s) {
   const auto n_samples = std::size_t(std::ceil((duration + 2 * pulse.half_length_s) / (double(k) * dt))) + 2;
 
   OutputDir dir(c.out);
+  dir.keep(c.forces, "--forces");
   std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
               "shared/reference/validation-case.md unless set (not measured)\n");
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; Green's functions of %zu "

@@ -143,6 +143,7 @@ void run_ground_stage(const GroundCase& c) {
   loads.validate(t0, t0 + dur);  // before the output directory exists
   for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
   OutputDir dir(c.out);
+  dir.keep(c.forces, "--forces");
   std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
               "shared/reference/validation-case.md unless set (not measured)\n");
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "

@@ -28,7 +28,8 @@ std::vector<Setting> make_settings() {
        "re-run from this contact_forces.csv instead of running the vehicle step", true},
       {"ground", "route", ValueType::text, Stage::none, "",
        "ground route: box (spectral elements on a box; the only route that takes the moving tyre loads today)"},
-      {"output", "dir", ValueType::text, Stage::none, "", "output directory", true}};
+      {"output", "dir", ValueType::text, Stage::none, "",
+       "output directory (written as a whole: a finished run replaces the files of the run before it)", true}};
   stages::VehicleStageCase vc;
   Schema vs("truck_over_bump", "vehicle");
   stages::vehicle_schema(vs, vc);

@@ -113,7 +113,11 @@ std::unique_ptr<OutputDir> open_output(const RunCase& rc) {
   if (!rc.has("output.dir") || rc.text("output.dir").empty())
     throw InputError("--out", "an output directory is required (--out DIR or [output] dir = ...)");
   try {
-    return std::make_unique<OutputDir>(case_relative_path(rc, "output.dir"));
+    auto dir = std::make_unique<OutputDir>(case_relative_path(rc, "output.dir"));
+    // The run's inputs must not be files the run replaces (a re-run into the folder its forces came from).
+    if (rc.has("vehicle.contact_forces_csv")) dir->keep(case_path(rc, "vehicle.contact_forces_csv"), "--forces");
+    if (rc.has("obstacle.profile_csv")) dir->keep(case_path(rc, "obstacle.profile_csv"), "obstacle.profile_csv");
+    return dir;
   } catch (const InputError& e) {
     std::string m = e.what();
     if (m.rfind("--out: ", 0) == 0) m = m.substr(7);

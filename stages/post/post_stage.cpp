@@ -150,6 +150,7 @@ void run_post_stage(const PostCase& c) {
     const Table vel = velocity_table(r), spec = spectra_table(r, c.pad_pow2), oct = third_octave_table(r);
 
     OutputDir out(c.out);
+    out.keep(c.receivers, "--receivers");
     write_ppv_csv(out.file("ppv.csv"), r);
     write_csv(out.file("velocity_filtered.csv"), vel);
     write_csv(out.file("spectra.csv"), spec);

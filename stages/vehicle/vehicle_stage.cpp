@@ -111,6 +111,7 @@ void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& ori
   auto lin = vehicle::linearise(*prepared.system, prepared.run.t0_s, result.q_static);
 
   OutputDir out(c.out);
+  if (vc.road.kind == "csv") out.keep(vc.road.csv_path, "--profile-csv");
   vehicle::VehicleReport rep{*model, vc, prepared, result, lin};
   vehicle::write_vehicle_outputs(out, rep);
   std::ofstream(out.file("resolved_case.toml"))

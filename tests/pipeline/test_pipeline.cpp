@@ -2,7 +2,7 @@
 // contract keys; re-running ground_response from its resolved case.toml and postprocess from the ground's
 // receivers.csv reproduces the pipeline's files byte for byte; a bad option of a stage is refused before the
 // first stage (or, found by the stage only, fails it naming the stage), and nothing is left in the output
-// directory.
+// directory; a re-run into the same folder replaces the run before it (no stale snapshots).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -106,3 +106,26 @@ TEST(Pipeline, AFailingStageLeavesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Pipeline, ARerunReplacesTheRunBeforeIt) {
+  const fs::path out = fs::temp_directory_path() / ("roadvib_pipeline_rerun_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run(std::string(VALIDATION_EXE) + kTiny + " --direct --out " + out.string(), output), 0) << output;
+  ASSERT_TRUE(fs::exists(out / "ground" / "surface.pvd"));
+  ASSERT_FALSE(fs::is_empty(out / "ground" / "snapshots"));
+  std::ofstream(out / "notes.txt") << "the user's own file\n";
+  // The same folder again, by the Green's functions: no snapshots, and none of the older run's are left.
+  ASSERT_EQ(run(std::string(VALIDATION_EXE) + kTiny + " --out " + out.string(), output), 0) << output;
+  EXPECT_FALSE(fs::exists(out / "ground" / "surface.pvd"));
+  EXPECT_FALSE(fs::exists(out / "ground" / "snapshots"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "ground" / "run.json"))["method"], "green");
+  EXPECT_EQ(slurp(out / "notes.txt"), "the user's own file\n");  // not a file of a run: kept
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_NE(e.path().filename().string().rfind(".partial-", 0), 0u) << e.path();
+  // A re-run of ground and post from this folder's own force file into this folder would remove that file.
+  EXPECT_EQ(WEXITSTATUS(run(std::string(VALIDATION_EXE) + kTiny + " --forces " + (out / "vehicle" / "contact_forces.csv").string() +
+                    " --out " + out.string(), output)), 2);
+  EXPECT_NE(output.find("--out: '" + out.string() + "' holds --forces"), std::string::npos) << output;
+  EXPECT_TRUE(fs::exists(out / "vehicle" / "contact_forces.csv"));
+  fs::remove_all(out);
+}
