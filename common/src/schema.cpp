@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -64,6 +65,18 @@ double parse_number(const std::string& text, const std::string& item, bool allow
 namespace {
 
 int node_line(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+/// A path read from the case file `case_file`: a relative one is taken from the case file's folder.
+std::string relative_to_case(const std::string& p, const std::string& case_file) {
+  if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
+  return (std::filesystem::path(case_file).parent_path() / p).lexically_normal().string();
+}
+
+/// A path as the resolved case writes it: absolute, so that the case runs the same from any folder.
+std::string absolute_path(const std::string& p) {
+  if (p.empty()) return p;
+  return std::filesystem::absolute(p).lexically_normal().string();
+}
 
 const char* type_word(KeyType t) {
   switch (t) {
@@ -187,6 +200,11 @@ ROADVIB_SCHEMA_ADD(std::string)
 ROADVIB_SCHEMA_ADD(bool)
 ROADVIB_SCHEMA_ADD(std::optional<double>)
 #undef ROADVIB_SCHEMA_ADD
+
+void Schema::add_path(const std::string& key, std::string& value, const std::string& help, const std::string& case_id) {
+  add(key, value, help, case_id);
+  info_.back().path = true;
+}
 
 void Schema::add_text(const std::string& key, const std::string& help,
                       std::function<void(const std::string&, const std::string&)> parse, std::function<std::string()> format,
@@ -379,7 +397,7 @@ void Schema::apply_command_line() {
 }
 
 void Schema::apply_toml(const std::string& path, const std::string& table) {
-  case_file_ = path;
+  case_file_ = path, case_table_ = table;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError("--case", "is a directory, expected a TOML case file", path);
   toml::table root;
@@ -423,7 +441,8 @@ void Schema::apply_toml(const std::string& path, const std::string& table) {
       e.origin = fmt::format("{}:{}", path, line);
       continue;
     }
-    const Value v = read_toml_value(&node, info->type, item, path);
+    Value v = read_toml_value(&node, info->type, item, path);
+    if (info->path) v = relative_to_case(std::get<std::string>(v), path);
     try {
       e.set(v, item);
     } catch (const InputError& err) {
@@ -491,7 +510,8 @@ std::string Schema::to_toml(const std::string& table) const {
     if (e.toml_text)
       s << info_[i].key << " = " << e.toml_text() << "\n";
     else if (auto v = e.get())
-      s << info_[i].key << " = " << toml_value(*v) << "\n";
+      s << info_[i].key << " = "
+        << toml_value(info_[i].path ? Value(absolute_path(std::get<std::string>(*v))) : *v) << "\n";
   }
   for (const auto& e : entries_)
     if (e->toml_lines) s << e->toml_lines(table.empty() ? "" : table + ".");
@@ -514,6 +534,46 @@ std::vector<std::string> Schema::command_line() const {
   return out;
 }
 
+std::string message_of(const InputError& e) {
+  std::string prefix;
+  if (!e.file().empty()) prefix = e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : std::string()) + ": ";
+  prefix += e.item() + ": ";
+  const std::string w = e.what();
+  return w.rfind(prefix, 0) == 0 ? w.substr(prefix.size()) : w;
+}
+
+bool split_origin(const std::string& origin, std::string& file, int& line) {
+  const auto colon = origin.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 >= origin.size() ||
+      origin.find_first_not_of("0123456789", colon + 1) != std::string::npos || origin.rfind("--", 0) == 0)
+    return false;
+  file = origin.substr(0, colon);
+  line = std::atoi(origin.c_str() + colon + 1);
+  return true;
+}
+
+InputError Schema::located(const InputError& e, bool whole_run) const {
+  if (!e.file().empty()) return e;
+  const std::string& item = e.item();
+  for (std::size_t i = 0; i < info_.size(); ++i) {
+    const auto& k = info_[i];
+    const std::string flag = flag_of(k.key);
+    if (item != flag && item.rfind(flag + " ", 0) != 0) continue;
+    const std::string rest = item.substr(flag.size());  // " layer 2", or nothing
+    const std::string& origin = entries_[i]->origin;
+    const std::string name = whole_run && !k.case_id.empty() ? k.case_id
+                             : case_table_.empty()            ? k.key
+                                                              : case_table_ + "." + k.key;
+    std::string file;
+    int line = 0;
+    if (split_origin(origin, file, line)) return InputError(name + rest, message_of(e), file, line);
+    if (origin.rfind("-", 0) == 0) return InputError(origin + rest, message_of(e));  // another option set it
+    if (whole_run && !k.case_id.empty()) return InputError(k.case_id + rest, message_of(e));
+    return e;
+  }
+  return e;
+}
+
 std::string Schema::reference_markdown() const {
   std::ostringstream s;
   s << "| key (stage case, `" << stage_ << " --KEY`) | whole-run case | type | default | meaning |\n|---|---|---|---|---|\n";
@@ -523,7 +583,7 @@ std::string Schema::reference_markdown() const {
   };
   for (const auto& k : info_)
     s << "| `" << k.key << "` | " << (k.case_id.empty() ? "-" : "`" + k.case_id + "`") << " | "
-      << (k.structured ? "text (structured)" : type_word(k.type)) << " | "
+      << (k.structured ? "text (structured)" : k.path ? "a path" : type_word(k.type)) << " | "
       << (k.default_text.empty() ? "-" : "`" + cell(k.default_text) + "`") << " | " << cell(k.help) << " |\n";
   if (table_) s << "| `[" << table_->key << "]` | - | table of numbers | - | " << cell(table_->help) << " |\n";
   return s.str();

@@ -90,11 +90,6 @@ std::string tracks_in_cache(const fs::path& dir, const std::string& key) {
 }  // namespace
 
 void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& checkpoints) {
-  require(c.green_compute == "missing" || c.green_compute == "never" || c.green_compute == "always", "--green-compute",
-          "expected missing, never or always, got '" + c.green_compute + "'");
-  require(c.green_x_max >= 0, "--green-x-max-m", fmt::format("must not be negative (0: automatic), got {:g}", c.green_x_max));
-  require(c.green_duration >= 0, "--green-duration-s",
-          fmt::format("must not be negative (0: automatic), got {:g}", c.green_duration));
   const auto& forces = s.forces;
   // The wheel tracks: each wheel's y must stay put (a wheel that changes lane needs the moving-load run).
   green::ConvolutionCase cc;
@@ -166,6 +161,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   const auto n_samples = std::size_t(std::ceil((duration + 2 * pulse.half_length_s) / (double(k) * dt))) + 2;
 
   OutputDir dir(c.out);
+  dir.keep(c.forces, "--forces");
   std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
               "shared/reference/validation-case.md unless set (not measured)\n");
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; Green's functions of %zu "

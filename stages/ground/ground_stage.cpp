@@ -55,9 +55,9 @@ std::vector<double> parse_distances(const std::string& text, const std::string& 
 std::string receiver_name(double d) { return fmt::format("d{:g}m", d + 0.0); }
 
 void ground_schema(Schema& s, GroundCase& c) {
-  s.add("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
-  s.add("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
-  s.add("out", c.out, "output directory (required)", "-");
+  s.add_path("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
+  s.add_path("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
+  s.add_path("out", c.out, "output directory (required)", "-");
   s.add_text("receivers_m", "receiver distances from the vehicle's centre line, m (receiver at y = -d: negative d on the "
              "+y side): list \"-8,0,8,16\" or range \"0:24\" (every metre)",
              [&c](const std::string& t, const std::string& item) { (void)parse_distances(t, item), c.receivers = t; },
@@ -81,7 +81,7 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("method", c.method,
         "direct (the moving-load run) | green (convolution with the Green's functions of the wheel tracks, computed "
         "once per ground and track and cached: the road and soil are invariant along x)");
-  s.add("green_cache", c.green_cache,
+  s.add_path("green_cache", c.green_cache,
         "folder of the Green's functions' cache (empty: $ROADVIB_GREEN_CACHE, else $XDG_CACHE_HOME/roadvib/green, else "
         "~/.cache/roadvib/green)", "ground.green_cache");
   s.add("green_compute", c.green_compute,
@@ -139,9 +139,6 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
 }  // namespace
 
 void run_ground_stage(const GroundCase& c) {
-  require(c.method == "direct" || c.method == "green", "--method",
-          "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
-          "tracks), got '" + c.method + "'");
   const std::filesystem::path checkpoints = checkpoint_folder(c);
   const GroundSetup s = prepare_ground(c);
   try {
@@ -178,6 +175,7 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   loads.validate(t0, t0 + dur);  // before the output directory exists
   for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
   OutputDir dir(c.out);
+  dir.keep(c.forces, "--forces");
   std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
               "shared/reference/validation-case.md unless set (not measured)\n");
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "

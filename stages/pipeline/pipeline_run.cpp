@@ -70,18 +70,25 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
   res.cases = stage_cases(rc, dirs);
   const StageCases& c = *res.cases;
   const int n = c.run_vehicle ? 3 : 2;
-  auto stage = [&](const std::string& name, const std::function<void()>& body) {
+  auto stage = [&](const std::string& name, Stage st, const std::function<void()>& run) {
     const std::string progress = fmt::format("{}stage {}/{}: {} ...", label, res.stages.size() + 1, n, name);
     std::printf("%s", progress.c_str());
     std::fflush(stdout);
+    const auto body = [&] {
+      try {
+        run();
+      } catch (const InputError& e) {
+        throw located(rc, c, st, e);  // what only the run finds (the force file's window), named as the user set it
+      }
+    };
     const StageRun r = call_stage(name, log, progress, body);
     std::printf(" %.1f s, peak %.0f MB\n", r.seconds, r.peak_memory_mb);
     std::fflush(stdout);
     res.stages.push_back(r);
   };
-  if (c.run_vehicle) stage("truck_over_bump", [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
+  if (c.run_vehicle) stage("truck_over_bump", Stage::vehicle, [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
   try {
-    stage("ground_response", [&] { stages::run_ground_stage(c.ground); });
+    stage("ground_response", Stage::ground, [&] { stages::run_ground_stage(c.ground); });
   } catch (const Interrupted&) {
     const fs::path kept = c.ground.resume.empty() ? c.ground.checkpoint_dir : c.ground.resume;
     std::error_code ec;
@@ -91,7 +98,7 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
     std::fflush(stdout);
     throw;
   }
-  stage("postprocess", [&] { stages::run_post_stage(c.post); });
+  stage("postprocess", Stage::post, [&] { stages::run_post_stage(c.post); });
 
   read_ppv(dirs.post / "ppv.csv", res);
   const fs::path vsum = c.run_vehicle ? dirs.vehicle / "vehicle_summary.json" : c.forces_csv.parent_path() / "vehicle_summary.json";
@@ -117,7 +124,11 @@ std::unique_ptr<OutputDir> open_output(const RunCase& rc) {
   if (!rc.has("output.dir") || rc.text("output.dir").empty())
     throw InputError("--out", "an output directory is required (--out DIR or [output] dir = ...)");
   try {
-    return std::make_unique<OutputDir>(rc.text("output.dir"));
+    auto dir = std::make_unique<OutputDir>(case_relative_path(rc, "output.dir"));
+    // The run's inputs must not be files the run replaces (a re-run into the folder its forces came from).
+    if (rc.has("vehicle.contact_forces_csv")) dir->keep(case_path(rc, "vehicle.contact_forces_csv"), "--forces");
+    if (rc.has("obstacle.profile_csv")) dir->keep(case_path(rc, "obstacle.profile_csv"), "obstacle.profile_csv");
+    return dir;
   } catch (const InputError& e) {
     std::string m = e.what();
     if (m.rfind("--out: ", 0) == 0) m = m.substr(7);
@@ -138,6 +149,25 @@ json din4150_guidelines(const std::vector<double>& f_hz) {
     g[post::building_class_name(cls)] = v;
   }
   return g;
+}
+
+namespace {
+/// `p` absolute, normalised, without a trailing separator.
+fs::path absolute_folder(const fs::path& p) {
+  fs::path a = fs::absolute(p).lexically_normal();
+  if (!a.has_filename() && a.has_relative_path()) a = a.parent_path();
+  return a;
+}
+}  // namespace
+
+StageDirs stage_dirs(OutputDir& dir, const std::string& sub) {
+  return {absolute_folder(dir.file(sub + "vehicle")), absolute_folder(dir.file(sub + "ground")),
+          absolute_folder(dir.file(sub + "post"))};
+}
+
+void fix_staged_paths(const OutputDir& dir, const std::string& sub) {
+  const fs::path final_dir = absolute_folder(dir.dir());
+  fix_staged_paths(final_dir / sub, absolute_folder(dir.staging()).string(), final_dir.string());
 }
 
 void fix_staged_paths(const fs::path& folder, const std::string& staging, const std::string& final_dir) {

@@ -16,7 +16,7 @@ namespace roadvib::stages {
 
 void vehicle_schema(Schema& s, VehicleStageCase& c) {
   auto& vc = c.vehicle;
-  s.add("out", c.out, "output directory", "-");
+  s.add_path("out", c.out, "output directory", "-");
   s.add("model", vc.model, "vehicle model (" + model_names_text() + "; truck_over_bump --list-models describes them)");
   s.add("tyre", vc.tyre, "tyre model: point (point follower), disc (rolling rigid disc), cam (tandem elliptical cams)");
   s.add("speed_kmh", vc.speed_kmh, "constant forward speed, km/h", "speed_km_h");
@@ -28,7 +28,7 @@ void vehicle_schema(Schema& s, VehicleStageCase& c) {
   s.add("flat_m", vc.road.flat_m, "trapezoid: flat top length, m", "obstacle.flat_m");
   s.add("ramp_down_m", vc.road.ramp_down_m, "trapezoid: falling ramp length, m", "obstacle.ramp_down_m");
   s.add("x_start_m", vc.road.x_start_m, "where the obstacle starts, m", "obstacle.x_start_m");
-  s.add("profile_csv", vc.road.csv_path,
+  s.add_path("profile_csv", vc.road.csv_path,
         "obstacle csv: file with columns x_m,z_m (every wheel) or x_m,z_left_m,z_right_m (wheels with y > 0, y < 0)",
         "obstacle.profile_csv");
   s.add("obstacle_y_from_m", vc.road.y_from_m,
@@ -71,35 +71,51 @@ std::string model_parameter_list(const std::string& model) {
   return out;
 }
 
-void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
+namespace {
+
+/// The vehicle case of `c` with its roughness options applied (InputError naming the option).
+vehicle::VehicleCase with_roughness(const VehicleStageCase& c, const vehicle::MultibodyModel& model) {
   vehicle::VehicleCase vc = c.vehicle;
   require(!c.out.empty(), "--out", "an output directory is required");
   if (!vc.road.csv_path.empty() && vc.road.kind != "csv")
     throw InputError("--profile-csv",
                      "a profile file is read only with --obstacle csv (the obstacle is '" + vc.road.kind +
                          "'): give --obstacle csv, or drop the file");
-  auto model = models::make_model(vc.model);
   if (!c.roughness_class.empty()) {
     road::RoughnessSpec rs = c.roughness;
     if (c.roughness_class.size() != 1) throw InputError("--roughness-class", "expected one letter A..H");
     rs.iso_class = c.roughness_class[0];
     if (c.roughness_seed) rs.seed = static_cast<std::uint64_t>(*c.roughness_seed);
     // "auto": one track under every wheel for a planar model, two coherent tracks for a 3D model.
-    const bool three_d = !vehicle::wheel_layout(*model, std::nullopt).planar;
+    const bool three_d = !vehicle::wheel_layout(model, std::nullopt).planar;
     try {
       rs.tracks = road::roughness_tracks_from(c.roughness_tracks, three_d);
     } catch (const InputError& e) {
-      // The road layer names its field; the user wrote the option. what() is "ITEM: MESSAGE" (no file).
-      throw InputError("--roughness-tracks", std::string(e.what()).substr(e.item().size() + 2));
+      // The road layer names its field; the user wrote the option.
+      throw InputError("--roughness-tracks", message_of(e));
     }
     vc.road.roughness = rs;
   }
+  return vc;
+}
+
+}  // namespace
+
+void check_vehicle_case(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
+  auto model = models::make_model(c.vehicle.model);
+  (void)vehicle::prepare_vehicle(*model, with_roughness(c, *model), origin);
+}
+
+void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& origin) {
+  auto model = models::make_model(c.vehicle.model);
+  const vehicle::VehicleCase vc = with_roughness(c, *model);
   // The generated model with the case applied and checked: nothing is written before this.
   auto prepared = vehicle::prepare_vehicle(*model, vc, origin);
   auto result = vehicle::run_vehicle(*prepared.system, prepared.run);
   auto lin = vehicle::linearise(*prepared.system, prepared.run.t0_s, result.q_static);
 
   OutputDir out(c.out);
+  if (vc.road.kind == "csv") out.keep(vc.road.csv_path, "--profile-csv");
   vehicle::VehicleReport rep{*model, vc, prepared, result, lin};
   vehicle::write_vehicle_outputs(out, rep);
   std::ofstream(out.file("resolved_case.toml"))

@@ -14,6 +14,8 @@
 #include <variant>
 #include <vector>
 
+#include "roadvib/common/error.hpp"
+
 namespace CLI {
 class App;
 class Option;
@@ -32,6 +34,7 @@ struct KeyInfo {
   KeyType type = KeyType::text;
   std::string help, default_text;  // default_text: the value at registration ("" for an unset optional)
   bool structured = false;         // a text form of a structured value (layers, lists): TOML arrays in the whole run
+  bool path = false;               // a file or folder: relative in a case file means relative to that file's folder
 };
 
 class Schema {
@@ -50,6 +53,9 @@ class Schema {
   void add(const std::string& key, bool& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, std::optional<double>& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, unsigned& value, const std::string& help, const std::string& case_id = {});
+  /// A file or folder path. A relative path in a case file is relative to the case file's folder (on the
+  /// command line, to the working directory); the resolved case (to_toml) writes it absolute.
+  void add_path(const std::string& key, std::string& value, const std::string& help, const std::string& case_id = {});
   /// Lists: TOML arrays; "a,b,c" on the command line.
   void add(const std::string& key, std::vector<double>& value, const std::string& help, const std::string& case_id = {});
   void add(const std::string& key, std::vector<std::string>& value, const std::string& help,
@@ -104,6 +110,12 @@ class Schema {
   /// A Markdown table of the keys (key, whole-run place, type, default, help).
   std::string reference_markdown() const;
 
+  /// `e` (thrown by the stage's checks, naming an option: "--fmax-hz", "--soil layer 2") named as the user
+  /// gave the key: set in a case file, "FILE:LINE: KEY: ..." (the stage key, or with `whole_run` the key's
+  /// whole-run place "ground.fmax_hz"); set by another option, that option; left at its default, the option
+  /// (the whole-run place with `whole_run`). Other errors are returned unchanged.
+  InputError located(const InputError& e, bool whole_run = false) const;
+
  private:
   struct Entry;
   void push(KeyInfo info, std::unique_ptr<Entry> e);
@@ -112,7 +124,7 @@ class Schema {
                 const std::string& what);
   Entry& entry(const std::string& key);
   const Entry& entry(const std::string& key) const;
-  std::string stage_, section_, case_file_;
+  std::string stage_, section_, case_file_, case_table_;
   std::vector<KeyInfo> info_;
   std::vector<std::unique_ptr<Entry>> entries_;
   struct Table {
@@ -148,5 +160,10 @@ std::string resolved_case_toml(const std::string& stage, const std::string& sect
 
 /// Parses a finite number (or, with allow_inf, "inf"); throws InputError(item, ...) otherwise.
 double parse_number(const std::string& text, const std::string& item, bool allow_inf = false);
+
+/// What an InputError says after its "FILE:LINE: ITEM: " prefix.
+std::string message_of(const InputError& e);
+/// "FILE:LINE" split into the file and the line; false for anything else (an option, a name).
+bool split_origin(const std::string& origin, std::string& file, int& line);
 
 }  // namespace roadvib
