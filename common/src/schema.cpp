@@ -408,6 +408,12 @@ void Schema::apply_toml(const std::string& path, const std::string& table) {
   }
   const toml::table* tp = &root;
   if (!table.empty()) {
+    // A case of this stage holds its table only: another key or table is a mistake, not left to others.
+    for (auto&& [k, node] : root)
+      if (k.str() != table)
+        throw InputError(std::string(k.str()), "unknown " + std::string(node.is_table() ? "table" : "key") + " of " + stage_ +
+                                                   "'s case (it reads [" + table + "] only)",
+                         path, static_cast<int>(k.source().begin.line));
     const toml::node* n = root.get(table);
     if (!n) return;
     tp = n->as_table();

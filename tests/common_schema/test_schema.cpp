@@ -1,7 +1,7 @@
 // Schema: every key type read from a stage TOML file and from the command line (the command line wins),
-// written back as TOML that reads back to the same values, lists and [table] files, errors naming the
-// file, line and key (unknown key, wrong type, non-finite number), the equivalent command, the whole-run
-// places of the keys, and the program skeleton's exit codes.
+// written back as TOML that reads back to the same values, lists and [table] files (another table beside it
+// refused), errors naming the file, line and key (unknown key, wrong type, non-finite number), the equivalent
+// command, the whole-run places of the keys, and the program skeleton's exit codes.
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
@@ -134,12 +134,17 @@ TEST(Schema, TableFileReadsItsTableOnly) {
   Case c;
   Schema s("mesher", "mesh");
   bind(s, c);
-  const auto f = write("schema_table", "[vehicle]\nanything = 1\n[mesh]\norder = 2\nradius = 3\n");
+  const auto f = write("schema_table", "[mesh]\norder = 2\nradius = 3\n");
   const auto e = test::input_error([&] { s.apply_toml(f.string(), "mesh"); });
   EXPECT_EQ(e.item(), "mesh.radius");
-  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.line(), 3);
   EXPECT_EQ(s.to_toml("mesh").rfind("[mesh]\n", 0), 0u);
-  fs::remove(f);
+  // Another table beside it is refused, not left unread.
+  const auto g = write("schema_table_other", "[mesh]\norder = 2\n[vehicle]\nanything = 1\n");
+  const auto eo = test::input_error([&] { s.apply_toml(g.string(), "mesh"); });
+  EXPECT_EQ(eo.item(), "vehicle");
+  EXPECT_EQ(eo.line(), 3);
+  fs::remove(f), fs::remove(g);
 }
 
 TEST(Schema, WholeRunPlacesAndTheEquivalentCommand) {

@@ -104,7 +104,7 @@ TEST(MesherSpec, BadInputsNameTheItem) {
 TEST(MesherSpec, TomlSectionIsRead) {
   const fs::path d = temp_dir("toml");
   const fs::path f = d / "case.toml";
-  std::ofstream(f) << "[vehicle]\nspeed_m_per_s = 8.3\n\n[mesh]\nradius_m = 12\nlayer_depths_m = [1.0, 3]\n"
+  std::ofstream(f) << "[mesh]\nradius_m = 12\nlayer_depths_m = [1.0, 3]\n"
                       "order = 2\nroad = false\n[[mesh.points]]\nname = \"p\"\nposition_m = [1.0, -2.0, 0.0]\n"
                       "[[mesh.refined]]\nname = \"box\"\nmin_m = [0, 0, -1]\nmax_m = [1, 1, 0]\nsize_m = 0.4\n";
   const GroundMeshSpec s = read_mesh_spec(f);
