@@ -1,6 +1,8 @@
 // Lanczos and power iteration for the largest eigenvalue (see largest_eigenvalue.hpp).
 #include "roadvib/fem/largest_eigenvalue.hpp"
 
+#include "roadvib/common/interrupt.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -48,6 +50,7 @@ SpectralEstimate lanczos_largest(Eigen::VectorXd q, const LanczosProduct& produc
   double beta_prev = 0, a_max = 0;
   const int m_max = static_cast<int>(std::min<Eigen::Index>(opt.max_iterations, n));
   for (int j = 0; j < m_max; ++j) {
+    throw_if_interrupted();
     const double a = product(q, q_prev, beta_prev, w);
     w -= a * q;
     const double b = norm(w);
@@ -71,6 +74,7 @@ double power_iteration_largest(std::vector<double> x, int iterations, const Powe
   std::vector<double> y(n);
   double lambda = 0;
   for (int it = 0; it < iterations; ++it) {
+    throw_if_interrupted();  // long before a run's first step: SIGINT and SIGTERM are heard here too
     double nx = 0;
     for (std::size_t i = 0; i < n; ++i) nx += weighted ? w[i] * x[i] * x[i] : x[i] * x[i];
     nx = std::sqrt(nx);
