@@ -1,4 +1,5 @@
-// Peak resident memory from /proc/self/status (see resources.hpp).
+// Peak and current resident memory from /proc/self/status, available memory from /proc/meminfo (see
+// resources.hpp).
 #include "roadvib/common/resources.hpp"
 
 #include <fstream>
@@ -11,6 +12,13 @@ double peak_rss_mb() {
   std::ifstream in("/proc/self/status");
   for (std::string line; std::getline(in, line);)
     if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // "VmHWM:   1234 kB"
+  return 0;
+}
+
+double rss_mb() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // "VmRSS:   1234 kB"
   return 0;
 }
 

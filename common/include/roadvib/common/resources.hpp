@@ -8,6 +8,10 @@ namespace roadvib {
 /// Peak resident set size of this process so far, MB (VmHWM of /proc/self/status; 0 where it is missing).
 double peak_rss_mb();
 
+/// Resident set size of this process now, MB (VmRSS of /proc/self/status; 0 where it is missing): the base
+/// of a stage's memory estimate (the program, its libraries and what earlier stages of the process keep).
+double rss_mb();
+
 /// Memory this machine makes available to a new allocation, MB (MemAvailable of /proc/meminfo; physical
 /// memory from sysconf where that is missing).
 double available_memory_mb();
