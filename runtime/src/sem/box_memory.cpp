@@ -3,9 +3,6 @@
 
 #include <fmt/format.h>
 
-#include "roadvib/common/error.hpp"
-#include "roadvib/common/resources.hpp"
-
 namespace roadvib::sem {
 
 BoxMemoryEstimate estimate_box_memory(std::size_t n_nodes, std::size_t n_steps, std::size_t n_receivers, bool band_limited,
@@ -30,12 +27,15 @@ std::string parts(const BoxMemoryEstimate& e) {
 }
 }  // namespace
 
+Estimate to_estimate(const BoxMemoryEstimate& e) {
+  Estimate out;
+  out.add_memory("model", e.model_mb).add_memory("stepping", e.stepper_mb).add_memory("records", e.records_mb);
+  out.add_memory("base", e.base_mb);
+  return out;
+}
+
 void require_memory(const BoxMemoryEstimate& e, const std::string& option, const std::string& reduce) {
-  const double avail = available_memory_mb();
-  if (avail > 0 && e.total_mb() > 0.9 * avail)
-    throw InputError(option, fmt::format("the run would need about {:.0f} MB ({}), more than the {:.0f} MB this machine "
-                                         "has available: {}",
-                                         e.total_mb(), parts(e), avail, reduce));
+  roadvib::require_memory(to_estimate(e), option, reduce);
 }
 
 std::string format_memory_estimate(const BoxMemoryEstimate& e) {

@@ -16,6 +16,7 @@
 #include "roadvib/sem/box_receivers.hpp"
 #include "roadvib/sem/box_resolution.hpp"
 #include "roadvib/sem/box_snapshots.hpp"
+#include "roadvib/sem/box_time.hpp"
 
 namespace roadvib::sem {
 
@@ -97,10 +98,24 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
                                             c.receiver_distances_m.size(), false, false);
   require_memory(res.memory_estimate, "--size-m",
                  "a larger --size-m (or fewer --points-per-wavelength), a smaller --extent-m or a lower --fmax-hz");
+  // Time: the kernel timed on this model (before the stepper allocates), times the steps.
+  const auto n_steps = static_cast<std::size_t>(std::ceil(c.duration_s / dt - 1e-9)) + 1;
+  const BoxStepCost cost = time_box_step(box);
+  res.estimate = to_estimate(res.memory_estimate);
+  res.estimate.add_time("setup so far", setup.seconds());
+  add_box_time(res.estimate, cost, n_steps);
   ExplicitStepper stepper(box, dt, lambda_max);  // InputError("--dt-s") above the limit
   res.dt_s = dt, res.stable_dt_s = stepper.stable_dt();
   res.resolution = box_resolution(box, c.fmax_hz, c.f0_hz, dt);
   res.warnings = ground::resolution_warnings(res.resolution);
+  // A receiver inside the absorbing layer records a damped field (the automatic box puts the farthest at the
+  // layer's inner edge).
+  for (double d : c.receiver_distances_m)
+    if (c.absorbing_layer_m > 0 && d > L - c.absorbing_layer_m + 1e-9 * L)
+      res.warnings.push_back(fmt::format("receiver r{:g}m lies {:.3g} m inside the absorbing layer (from {:g} m to the box's "
+                                         "face at {:g} m): its record is damped away; give a larger --extent-m or a "
+                                         "thinner --absorbing-layer-m",
+                                         d, d - (L - c.absorbing_layer_m), L - c.absorbing_layer_m, L));
   for (const auto& l : ground::format_resolution(res.resolution)) log << l << "\n";
   std::vector<ground::Receiver> recs;
   for (double d : c.receiver_distances_m) recs.push_back(locate_receiver(box, fmt::format("r{:g}m", d), {0.0, d, 0.0}));
@@ -119,14 +134,13 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   };
   const std::size_t load_dof = ElasticBox::dof(g.node(node_at(g.x_m), node_at(g.y_m), g.nzn() - 1), 2);
   const double share = c.quarter ? 0.25 : 1.0;
-  const auto n_steps = static_cast<std::size_t>(std::ceil(c.duration_s / dt - 1e-9)) + 1;
   log << fmt::format("spectral-element box: order {}, {} elements ({} x {} x {}), {} nodes, {} DOF{}; h = {:.3g} m, box "
                      "{:g} m, {:g} m deep, absorbing layer {:g} m (elements growing to {:g} h); dt = {:.4g} s (stable {:.4g} s), {} steps\n",
                      c.order, res.n_elements, g.nex(), g.ney(), g.nez(), res.n_nodes, res.n_dofs,
                      c.quarter ? " (one quarter, symmetry planes x = 0 and y = 0)" : "", c.size_m, L, c.depth_m,
                      c.absorbing_layer_m, c.absorbing_layer_m > 0 ? c.absorbing_growth : 1.0, dt,
                      stepper.stable_dt(), n_steps);
-  log << format_memory_estimate(res.memory_estimate) << "\n";
+  log << format_estimate(res.estimate) << "\n";
   for (const auto& w : res.warnings) log << "warning: " << w << "\n";
   res.setup_s = setup.seconds();
   const Stopwatch stepping;

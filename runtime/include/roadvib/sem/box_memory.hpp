@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <string>
 
+#include "roadvib/common/estimate.hpp"
+
 namespace roadvib::sem {
 
 struct BoxMemoryEstimate {
@@ -18,8 +20,11 @@ struct BoxMemoryEstimate {
 BoxMemoryEstimate estimate_box_memory(std::size_t n_nodes, std::size_t n_steps, std::size_t n_receivers, bool band_limited,
                                       bool local_time_stepping);
 
+/// The memory parts of a run's estimate: model, stepping, records, base (MB).
+Estimate to_estimate(const BoxMemoryEstimate& e);
+
 /// InputError(option) when the estimate exceeds 90 % of the memory available now, with both figures and
-/// `reduce` (what the user can change: e.g. "a lower --fmax-hz or a larger --size-m").
+/// `reduce` (what the user can change: e.g. "a lower --fmax-hz or a larger --size-m"); roadvib::require_memory.
 void require_memory(const BoxMemoryEstimate& e, const std::string& option, const std::string& reduce);
 
 /// "memory estimate: 123 MB (model 40, stepping 70, records 3, base 10 MB)".

@@ -57,6 +57,7 @@ struct PointLoadBoxResult {
   double dt_s = 0, stable_dt_s = 0, setup_s = 0, stepping_s = 0;
   double peak_rss_mb = 0;
   BoxMemoryEstimate memory_estimate;   ///< made before the stepper allocates (box_memory.hpp)
+  Estimate estimate;                   ///< memory and time, before the stepper allocates (box_time.hpp)
   ground::ResolutionReport resolution;
   std::vector<std::string> warnings;    ///< those of the resolution report
 };
