@@ -2,6 +2,8 @@
 // the convolution and the run's files (see the header).
 #include "green_route.hpp"
 
+#include "green_estimate.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -171,7 +173,13 @@ void run_green_route(const GroundCase& c, const GroundSetup& s) {
               sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), s.t0_s, s.t0_s + s.duration_s, s.x_lo_m,
               s.x_hi_m, tracks.size(), tracks.size() == 1 ? "" : "s", cache.string().c_str(), ms.x_min_m, ms.x_max_m,
               ms.y_min_m, ms.y_max_m, ms.depth_m, layer);
-  const auto report = report_model(c, model, steps, n_samples, n_x * s.distances_m.size());
+  // The estimate: the impulse runs still to compute, the stored functions, the cache and the convolution.
+  const auto runs = std::size_t(std::count_if(entries.begin(), entries.end(), [](const Entry& e) { return e.compute; }));
+  const std::vector<double> x_edges(xe.begin() + std::ptrdiff_t(i0), xe.begin() + std::ptrdiff_t(i1) + 1);
+  const Estimate extra = green_estimate(x_edges, c.order, dt, k, pulse.half_length_s, duration, tracks, runs, forces, cc,
+                                        s.distances_m.size(), n_samples);
+  const auto report = report_model(c, s, model, steps, n_samples, n_x * s.distances_m.size(), runs,
+                                   green_run_steps(dt, k, pulse.half_length_s, duration), extra);
   nlohmann::json jt = nlohmann::json::array();
   std::vector<green::TrackGreen> stored;
   stored.reserve(entries.size());

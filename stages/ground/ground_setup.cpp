@@ -1,5 +1,6 @@
 // The ground stage's shared setup: option checks, the force file and its window, the box around the load
-// path, the resolution and damping report, the memory check, and resolution.txt, case.toml and run.json.
+// path, the resolution and damping report, the estimate (memory checked, time), and resolution.txt, case.toml
+// and run.json.
 #include "ground_setup.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "roadvib/ground/resolution.hpp"
 #include "roadvib/sem/box_memory.hpp"
 #include "roadvib/sem/box_resolution.hpp"
+#include "roadvib/sem/box_time.hpp"
 
 namespace roadvib::stages {
 
@@ -165,8 +167,9 @@ GroundSetup prepare_ground(const GroundCase& c) {
   return s;
 }
 
-ModelReport report_model(const GroundCase& c, const sem::GroundModel& model, const sem::GroundSteps& steps,
-                         std::size_t n_steps, std::size_t n_receivers) {
+ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::GroundModel& model,
+                         const sem::GroundSteps& steps, std::size_t n_records, std::size_t n_receivers, std::size_t runs,
+                         std::size_t n_steps, const Estimate& extra) {
   ModelReport out;
   const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
   const auto report = sem::box_resolution(model.box, c.fmax, c.eta_f, steps.dt_s,
@@ -192,11 +195,24 @@ ModelReport report_model(const GroundCase& c, const sem::GroundModel& model, con
   } else {
     std::printf("  damping model: Kelvin-Voigt (the paper's beta K at every frequency)\n");
   }
-  // Memory before the stepper allocates: refused, with the figures, when it would not fit.
-  const auto memory = sem::estimate_box_memory(model.box.grid().n_nodes(), n_steps, n_receivers,
+  // Memory before the stepper allocates: refused, with the figures, when it would not fit; then the time,
+  // from the kernel timed on this model (on arrays no larger than the stepper's own).
+  const auto memory = sem::estimate_box_memory(model.box.grid().n_nodes(), runs > 0 ? n_records : 0, n_receivers,
                                                steps.damping_tau_s > 0, !steps.fine_element.empty());
-  std::printf("%s\n", sem::format_memory_estimate(memory).c_str());
-  sem::require_memory(memory, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");
+  Estimate& e = out.estimate;
+  e = sem::to_estimate(memory);
+  if (runs == 0) e.set_memory("stepping", 0);  // every impulse run cached: no stepper
+  // The base: the program and what the process held when the stage began (earlier stages of a whole run).
+  e.set_memory("base", std::max(e.memory_part_mb("base"), s.rss_start_mb));
+  for (const auto& m : extra.memory_mb) e.memory_mb.push_back(m);
+  require_memory(e, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");
+  const bool band_limited = steps.damping_tau_s > 0;
+  const sem::BoxStepCost cost =
+      runs > 0 ? sem::time_box_step(model.box, steps.fine_element, steps.substeps, band_limited) : sem::BoxStepCost{};
+  e.add_time("setup so far", s.clock.seconds());
+  if (runs > 0) sem::add_box_time(e, cost, n_steps > 0 ? n_steps : n_records, runs);
+  for (const auto& t : extra.time_s) e.time_s.push_back(t);
+  std::printf("%s\n", format_estimate(e).c_str());
   for (const auto& w : out.warnings) std::printf("warning: %s\n", w.c_str());
   std::fflush(stdout);
   return out;
@@ -233,6 +249,10 @@ void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, 
   j["damping_model"] = s.damping_cutoff_hz > 0 ? "band-limited" : "kelvin-voigt", j["damping_cutoff_hz"] = s.damping_cutoff_hz;
   j["fmax_hz"] = c.fmax, j["warnings"] = report.warnings;
   j.update(extra);
+  // The estimate made before the stepping, beside the measured figures (setup_s, stepping_s, peak_memory_mb,
+  // the Green's functions' green_s and convolution_s) and the stage's whole time.
+  j["estimate"] = estimate_json(report.estimate);
+  j["seconds"] = s.clock.seconds();
   std::ofstream(dir.file("run.json")) << j.dump(2) << "\n";
 }
 

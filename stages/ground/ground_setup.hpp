@@ -1,6 +1,7 @@
 // What the ground stage's two routes share (the moving-load run and the Green's functions): the checked
 // options, the force file and its time window, the box around the load path and the receivers, the
-// resolution and damping report, the memory check, and the run's files beside receivers.csv.
+// resolution and damping report, the estimate (memory checked, time), and the run's files beside
+// receivers.csv.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,7 +10,9 @@
 #include <vector>
 
 #include "ground_stage.hpp"
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/common/output_dir.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/sem/contact_forces.hpp"
 #include "roadvib/sem/ground_model.hpp"
 #include "roadvib/sem/ground_run.hpp"
@@ -27,6 +30,8 @@ struct GroundSetup {
   sem::GroundModelSpec model;           ///< the moving-load run's box
   double damping_cutoff_hz = 0;         ///< 0: Kelvin-Voigt
   std::string wheels;                   ///< the loads line's wheels
+  Stopwatch clock;                      ///< started when the stage began (the estimate's "setup so far")
+  double rss_start_mb = rss_mb();       ///< resident when the stage began (the estimate's base)
 };
 
 /// Checks the options (InputError naming each as the user wrote it), reads the force file and plans the box.
@@ -34,12 +39,17 @@ GroundSetup prepare_ground(const GroundCase& c);
 
 struct ModelReport {
   std::vector<std::string> resolution, warnings;
+  Estimate estimate;  ///< memory and time of what remains of the stage (run.json "estimate")
 };
 
-/// Prints the resolution and damping report of `model` with `steps`, checks the memory of a run of
-/// `n_steps` steps with `n_receivers` receivers (refused with the figures when it would not fit).
-ModelReport report_model(const GroundCase& c, const sem::GroundModel& model, const sem::GroundSteps& steps,
-                         std::size_t n_steps, std::size_t n_receivers);
+/// Prints the resolution and damping report of `model` with `steps`, and the estimate of `runs` runs of
+/// `n_steps` steps (0: n_records) recording `n_records` samples of `n_receivers` receivers (the moving-load
+/// run: one run, every step recorded): the memory (refused with the figures when it would not fit) and the
+/// time (the kernel timed on this model; the time since `s` was prepared is its "setup so far"), with the
+/// parts of `extra` added (what the route does besides stepping).
+ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::GroundModel& model,
+                         const sem::GroundSteps& steps, std::size_t n_records, std::size_t n_receivers,
+                         std::size_t runs = 1, std::size_t n_steps = 0, const Estimate& extra = {});
 
 /// resolution.txt, case.toml and run.json (the fields both routes write, then `extra`'s) into `dir`.
 void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, const ModelReport& report,

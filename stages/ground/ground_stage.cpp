@@ -159,7 +159,7 @@ void run_ground_stage(const GroundCase& c) {
   const double dt = gc.steps.dt_s;
   gc.dt_s = dt;
   const auto report =
-      report_model(c, model, gc.steps, static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size());
+      report_model(c, s, model, gc.steps, static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size());
   gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
   std::fflush(stdout);
   auto res = sem::run_ground(model, loads, gc, std::cout, &dir);

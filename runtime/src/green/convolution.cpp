@@ -10,7 +10,9 @@
 #include <numbers>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/common/progress.hpp"
+#include "roadvib/sem/box_grid.hpp"
 #include "roadvib/sem/gll.hpp"
 
 namespace roadvib::green {
@@ -203,7 +205,7 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   table.add_column("t_s", time);
   static const char* suffix[kGreenComponents] = {"ux_m", "uy_m", "uz_m", "vx_m_s", "vy_m_s", "vz_m_s", "ax_m_s2", "ay_m_s2", "az_m_s2"};
   std::vector<std::vector<double>> columns(nr * kGreenComponents);
-  Progress progress("green: convolution", true);
+  Progress progress("green: convolution", c.progress);
   std::vector<std::complex<double>> U(nf);
   for (std::size_t r = 0; r < nr; ++r) {
     for (std::size_t comp = 0; comp < kGreenComponents; ++comp) {
@@ -235,6 +237,33 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
     for (std::size_t comp = 0; comp < kGreenComponents; ++comp)
       table.add_column(c.receiver_names[r] + "_" + suffix[comp], columns[r * kGreenComponents + comp]);
   return table;
+}
+
+double convolution_seconds(const std::vector<double>& x_edges_m, int order, double step_dt_s, std::size_t steps_per_sample,
+                           double half_length_s, double duration_s, const std::vector<double>& track_y_m,
+                           const sem::WheelForces& forces, const ConvolutionCase& c, std::size_t n_receivers) {
+  if (n_receivers == 0 || track_y_m.empty()) return 0;
+  // Stand-ins of the tracks: run_track_green's grid and sampling, zero series.
+  TrackGreen g;
+  g.order = order, g.x_edges_m = x_edges_m, g.x_m = sem::node_coordinates(x_edges_m, sem::make_gll(order));
+  g.x_max_m = x_edges_m.back(), g.step_dt_s = step_dt_s, g.dt_s = double(steps_per_sample) * step_dt_s;
+  g.lag0 = std::size_t(std::ceil(half_length_s / g.dt_s - 1e-9));
+  g.n_t = g.lag0 + std::size_t(std::ceil(duration_s / g.dt_s - 1e-9)) + 1;
+  // Two receivers each (the work grows with the receivers; the loads' part is small beside it).
+  const std::size_t nr = std::min<std::size_t>(2, n_receivers);
+  std::vector<TrackGreen> tracks(track_y_m.size(), g);
+  std::vector<const TrackGreen*> ptrs;
+  for (std::size_t t = 0; t < tracks.size(); ++t) {
+    tracks[t].track_y_m = track_y_m[t];
+    tracks[t].receiver_distance_m.assign(nr, 0.0);
+    tracks[t].data.assign(nr * g.n_x() * kGreenComponents * g.n_t, 0.0f);
+    ptrs.push_back(&tracks[t]);
+  }
+  ConvolutionCase cc = c;
+  cc.receiver_names.assign(nr, "r");
+  cc.progress = false;
+  const double s = seconds_per_call([&] { (void)convolve(ptrs, forces, cc); }, 3, 0.0);
+  return s * double(n_receivers) / double(nr);
 }
 
 double force_energy_above(const sem::WheelForces& f, const ConvolutionCase& c, double f_hz) {

@@ -31,6 +31,7 @@ struct ConvolutionCase {
   double y_path_m = 0;     ///< the vehicle's centre line in the road's frame
   std::vector<std::string> receiver_names;  ///< one per stored receiver, in their order (receivers.csv columns)
   double track_tolerance_m = 1e-3;          ///< a wheel runs on a stored track when its y is this close
+  bool progress = true;                     ///< the progress line
 };
 
 /// Index of the stored track (in `track_y_m`) of each wheel. InputError naming the wheel's y column (per
@@ -43,6 +44,15 @@ std::vector<std::size_t> assign_tracks(const sem::WheelForces& forces, const std
 /// the tracks' functions (all with the same receivers and sampling). InputError("--forces ...") when the
 /// file does not cover the run or a wheel comes farther than the stored x_max from the receiver line.
 Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelForces& forces, const ConvolutionCase& c);
+
+/// What convolve(tracks, forces, c) will take, s, for tracks of `n_receivers` receivers on the recording grid
+/// of the elements `x_edges_m` (0 to x_max) of order `order`, sampled every k = `steps_per_sample` steps of
+/// `step_dt_s` over `duration_s` after the pulse's centre (its half-length `half_length_s` before it), as
+/// run_track_green records them: convolve itself, timed on stand-ins of the tracks (zero series of that
+/// grid and sampling) with two receivers, scaled to n_receivers.
+double convolution_seconds(const std::vector<double>& x_edges_m, int order, double step_dt_s, std::size_t steps_per_sample,
+                           double half_length_s, double duration_s, const std::vector<double>& track_y_m,
+                           const sem::WheelForces& forces, const ConvolutionCase& c, std::size_t n_receivers);
 
 /// The fraction of the loaded forces' dynamic energy (their deviation from the static part, as ramped in
 /// the run) above f_hz, over [t_begin, t_begin + duration]: how much of the force lies outside a band.

@@ -1,0 +1,35 @@
+// The Green's-function route's estimate besides its impulse runs' stepping (see the header).
+#include "green_estimate.hpp"
+
+#include <cmath>
+
+namespace roadvib::stages {
+
+namespace {
+/// The rate at which a cache file (HDF5, Fletcher-32 checksums) is assumed to be read or written, bytes/s.
+constexpr double kCacheBytesPerSecond = 200e6;
+}  // namespace
+
+std::size_t green_run_steps(double dt_s, std::size_t k, double half_length_s, double duration_s) {
+  const double dt_g = double(k) * dt_s;
+  const auto lag0 = std::size_t(std::ceil(half_length_s / dt_g - 1e-9));
+  return (lag0 + std::size_t(std::ceil(duration_s / dt_g - 1e-9)) + 1) * k;
+}
+
+Estimate green_estimate(const std::vector<double>& x_edges_m, int order, double dt_s, std::size_t k,
+                        double half_length_s, double duration_s, const std::vector<double>& track_y_m, std::size_t runs,
+                        const sem::WheelForces& forces, const green::ConvolutionCase& cc, std::size_t n_receivers,
+                        std::size_t n_samples) {
+  Estimate e;
+  const std::size_t n_x = (x_edges_m.size() - 1) * std::size_t(order) + 1;
+  const double track_bytes = double(n_x * n_receivers * green::kGreenComponents * n_samples) * sizeof(float);
+  const std::size_t n_tracks = track_y_m.size();
+  e.add_memory("functions", double(n_tracks) * track_bytes / (1024.0 * 1024.0));
+  if (n_tracks > runs) e.add_time("cache read", double(n_tracks - runs) * track_bytes / kCacheBytesPerSecond);
+  if (runs > 0) e.add_time("cache write", double(runs) * track_bytes / kCacheBytesPerSecond);
+  e.add_time("convolution", green::convolution_seconds(x_edges_m, order, dt_s, k, half_length_s, duration_s, track_y_m,
+                                                       forces, cc, n_receivers));
+  return e;
+}
+
+}  // namespace roadvib::stages
