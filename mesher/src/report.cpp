@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "roadvib/mesh/element.hpp"
 #include "roadvib/mesh/mesh_io.hpp"
@@ -46,7 +47,8 @@ std::string object(const Map& m, int indent) {
 }
 }  // namespace
 
-void write_report_json(const std::filesystem::path& path, const GroundMesh& m, const MeshStats& s) {
+void write_report_json(const std::filesystem::path& path, const GroundMesh& m, const MeshStats& s,
+                       const MeshEstimate* estimate) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path.string());
   std::map<std::string, double> n_el;
@@ -81,8 +83,14 @@ void write_report_json(const std::filesystem::path& path, const GroundMesh& m, c
     << "  \"n_faces\": " << object(faces, 2) << ",\n"
     << "  \"requested_node_id\": " << object(nodesets, 2) << ",\n"
     << "  \"seconds\": " << num(m.seconds) << ",\n"
-    << "  \"peak_memory_mb\": " << num(m.peak_memory_mb) << "\n"
-    << "}\n";
+    << "  \"peak_memory_mb\": " << num(m.peak_memory_mb);
+  if (estimate) {
+    nlohmann::json j = estimate_json(estimate->resources);
+    j["tetrahedra"] = estimate->tetrahedra, j["prisms"] = estimate->prisms, j["hexahedra"] = estimate->hexahedra;
+    j["elements"] = estimate->elements(), j["nodes"] = estimate->nodes;
+    f << ",\n  \"estimate\": " << j.dump();
+  }
+  f << "\n}\n";
   if (!f) throw std::runtime_error("error writing " + path.string());
 }
 

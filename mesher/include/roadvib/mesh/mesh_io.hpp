@@ -6,6 +6,7 @@
 
 #include "roadvib/common/schema.hpp"
 #include "roadvib/mesh/ground_mesh.hpp"
+#include "roadvib/mesh/mesh_estimate.hpp"
 #include "roadvib/mesh/mesh_quality.hpp"
 
 namespace roadvib::mesh {
@@ -17,8 +18,9 @@ void write_vtu(const std::filesystem::path& path, const GroundMesh& m);
 
 /// mesh_report.json: radius_m, n_nodes, n_elements (by type, total), volume_m3 (by region and total,
 /// with the exact values), min_dihedral_deg, median_edge_m (by region), face and node sets, seconds,
-/// peak_memory_mb.
-void write_report_json(const std::filesystem::path& path, const GroundMesh& m, const MeshStats& s);
+/// peak_memory_mb, and (when given) the estimate made before meshing (its counts, memory and time).
+void write_report_json(const std::filesystem::path& path, const GroundMesh& m, const MeshStats& s,
+                       const MeshEstimate* estimate = nullptr);
 
 /// The mesher's schema: every input of `spec` as a key of a case file's [mesh] table and an option of
 /// mesh_ground.
