@@ -8,7 +8,8 @@
 //       one quarter modelled by symmetry (runtime/sem): the accurate, fast route;
 //   --mesh hemisphere: the mesher's hemisphere of tet10 (or tet4) with the absorbing ring, implicit Newmark
 //       (the paper's kind of model; runtime/hemisphere).
-// Writes DIR/receivers.csv (receivers.csv layout), DIR/case.toml (the resolved options), and for a homogeneous
+// Writes DIR/receivers.csv (receivers.csv layout), DIR/case.toml (the resolved options), DIR/run.json (sizes,
+// time and peak memory beside the estimate made before the run), and for a homogeneous
 // undamped run DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013), otherwise (layers
 // or damping) DIR/layered_error.csv and DIR/layered_reference.csv (layered-soil reference: exact layer
 // stiffness matrices, wavenumber integration; tests/reference/layered.hpp).
@@ -19,12 +20,15 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "lamb_error.hpp"
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/common/program.hpp"
 #include "roadvib/common/output_dir.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/receivers.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
@@ -87,6 +91,7 @@ int main(int argc, char** argv) {
       "prints the error against the closed form of Lamb's problem (homogeneous undamped runs) or against the\n"
       "layered-soil reference (layers or damping).";
   return stage_main("lamb", description, argc, argv, opts, {}, [&] {
+    const Stopwatch clock;
     require(!o.out.empty(), "--out", "an output directory is required");
     require(o.mesh == "box" || o.mesh == "hemisphere", "--mesh", "must be box or hemisphere, got '" + o.mesh + "'");
     require(o.symmetry == "quarter" || o.symmetry == "none", "--symmetry", "must be quarter or none");
@@ -129,6 +134,9 @@ int main(int argc, char** argv) {
       hc.explicit_mass = o.explicit_mass;
       hc = hemisphere::resolved(hc);
       o.order = hc.order;
+      // Before anything is meshed: a run that would not fit is refused with the figures (the run prints the
+      // estimate).
+      hemisphere::require_point_load_fits(hc, hemisphere::estimate_point_load(hc));
     }
     OutputDir dir(o.out);
     std::fprintf(stderr, "lamb: verification case (Lamb's problem), not a site prediction\n");
@@ -148,6 +156,7 @@ int main(int argc, char** argv) {
       }
       t0 = input_t0;
     };
+    nlohmann::json run;  // run.json: the sizes, the measured time and memory beside the estimate
     if (o.mesh == "box") {
       if (o.reflection_check) {
         // The border's reflection of a surface wave, measured on a plane-strain slab of this soil, grid and
@@ -164,10 +173,19 @@ int main(int argc, char** argv) {
       }
       const auto res = sem::run_point_load_box(bc, std::cout, &dir);
       take(res.recorder, res.input.t0_s);
+      run = {{"mesh", "box"}, {"elements", res.n_elements}, {"nodes", res.n_nodes}, {"dofs", res.n_dofs},
+             {"steps", res.n_steps}, {"dt_s", res.dt_s}, {"setup_s", res.setup_s}, {"stepping_s", res.stepping_s},
+             {"peak_memory_mb", res.peak_rss_mb}, {"warnings", res.warnings}, {"estimate", estimate_json(res.estimate)}};
     } else {
       const auto res = hemisphere::run_point_load(hc, std::cout);
       take(res.recorder, res.input.t0_s);
+      run = {{"mesh", "hemisphere"}, {"scheme", res.scheme}, {"elements", res.n_elements}, {"nodes", res.n_nodes},
+             {"dofs", res.n_dofs}, {"factor_nonzeros", res.factor_nonzeros}, {"steps", res.n_steps}, {"dt_s", res.dt_s},
+             {"mesh_s", res.mesh_s}, {"assembly_s", res.assembly_s}, {"factor_s", res.factor_s},
+             {"stepping_s", res.stepping_s}, {"peak_memory_mb", res.peak_rss_mb},
+             {"estimate", estimate_json(res.estimate)}};
     }
+    run["seconds"] = clock.seconds();
     write_csv(dir.file("receivers.csv"), table);
     {
       std::ofstream toml(dir.file("case.toml"));
@@ -196,8 +214,9 @@ int main(int argc, char** argv) {
       write_csv(dir.file("layered_error.csv"), err.errors);
       write_csv(dir.file("layered_reference.csv"), err.reference);
     }
+    std::ofstream(dir.file("run.json")) << run.dump(2) << "\n";
     dir.commit();
-    std::cout << fmt::format("wrote {}\n", dir.final_path("receivers.csv").string());
+    std::cout << fmt::format("wrote {} (and run.json)\n", dir.final_path("receivers.csv").string());
     return 0;
   });
 }

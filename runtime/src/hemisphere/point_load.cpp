@@ -176,6 +176,11 @@ PointLoadResult run_point_load(const PointLoadCase& in, std::ostream& log) {
   const bool expl = c.scheme == "explicit";
   res.scheme = c.scheme;
 
+  // What the run will take, before anything is meshed: refused when it would not fit.
+  res.estimate = estimate_point_load(c);
+  log << format_estimate(res.estimate) << "\n";
+  log.flush();
+  require_point_load_fits(c, res.estimate);
   const mesh::GroundMeshSpec spec = point_load_mesh_spec(c);
   const RegionMaterials mats = point_load_materials(c);
   Stopwatch t;
@@ -232,8 +237,9 @@ PointLoadResult run_point_load(const PointLoadCase& in, std::ostream& log) {
   } else {
     step_implicit(sys, f_unit, c, n_steps, res, log);
   }
-  log << fmt::format("stepping: {:.1f} s ({:.4f} s per step)\n", res.stepping_s,
-                     res.stepping_s / static_cast<double>(std::max<std::size_t>(n_steps, 1)));
+  res.peak_rss_mb = peak_rss_mb();
+  log << fmt::format("stepping: {:.1f} s ({:.4f} s per step), peak memory {:.0f} MB\n", res.stepping_s,
+                     res.stepping_s / static_cast<double>(std::max<std::size_t>(n_steps, 1)), res.peak_rss_mb);
   return res;
 }
 

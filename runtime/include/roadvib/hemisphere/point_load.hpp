@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/ground/layer.hpp"
 #include "roadvib/hemisphere/assembly.hpp"
 #include "roadvib/hemisphere/receivers.hpp"
@@ -69,7 +70,17 @@ struct PointLoadResult {
   /// stepping [s]
   double mesh_s = 0, assembly_s = 0, factor_s = 0, stepping_s = 0;
   std::size_t n_steps = 0;
+  Estimate estimate;        ///< made before meshing (estimate_point_load)
+  double peak_rss_mb = 0;   ///< the process's peak resident size at the end
 };
+
+/// What run_point_load will take for a resolved case, before anything is meshed: the mesh from its sizes
+/// (mesh/mesh_estimate.hpp), its unknowns and, per scheme, the matrices and the Cholesky factor's fill
+/// (implicit) or the explicit scheme's arrays and steps; the memory and the time of every phase.
+Estimate estimate_point_load(const PointLoadCase& resolved_case);
+/// InputError("--size-m") when the estimate exceeds the memory available (roadvib::require_memory), with the
+/// figures and the options that reduce them.
+void require_point_load_fits(const PointLoadCase& resolved_case, const Estimate& e);
 
 /// Meshes, assembles, steps and records. Log lines (resolution check, sizes, timings) go to `log`.
 PointLoadResult run_point_load(const PointLoadCase& c, std::ostream& log);
