@@ -8,6 +8,7 @@
 #include "model_list.hpp"
 #include "registry.hpp"
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/vehicle/vehicle_outputs.hpp"
 #include "roadvib/vehicle/wheel_layout.hpp"
@@ -92,11 +93,16 @@ void run_vehicle_stage(const VehicleStageCase& c, const vehicle::ItemOrigin& ori
   }
   // The generated model with the case applied and checked: nothing is written before this.
   auto prepared = vehicle::prepare_vehicle(*model, vc, origin);
+  // What the run will take, before it allocates: refused when it would not fit.
+  const Estimate estimate = vehicle::estimate_vehicle_run(*prepared.system, prepared.run);
+  std::printf("%s\n", format_estimate(estimate).c_str());
+  std::fflush(stdout);
+  require_memory(estimate, "--output-dt-s", "a larger --output-dt-s or a shorter --duration-s");
   auto result = vehicle::run_vehicle(*prepared.system, prepared.run);
   auto lin = vehicle::linearise(*prepared.system, prepared.run.t0_s, result.q_static);
 
   OutputDir out(c.out);
-  vehicle::VehicleReport rep{*model, vc, prepared, result, lin};
+  vehicle::VehicleReport rep{*model, vc, prepared, result, lin, &estimate};
   vehicle::write_vehicle_outputs(out, rep);
   std::ofstream(out.file("resolved_case.toml"))
       << "# roadvib " << ROADVIB_VERSION << " truck_over_bump: the resolved case (every default filled in)\n"

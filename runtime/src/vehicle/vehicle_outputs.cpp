@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "roadvib/common/plot.hpp"
+#include "roadvib/common/resources.hpp"
 
 namespace roadvib::vehicle {
 
@@ -97,7 +98,6 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
   j["newton_iterations"] = r.result.newton_iterations;
   j["jacobian_evaluations"] = r.result.jacobians;
   j["seconds"] = r.result.wall_s;
-  std::ofstream(out.file("vehicle_summary.json")) << j.dump(2) << '\n';
 
   // Plot: total and dynamic force per axle (3D models: per wheel), and the road under each.
   const auto& c = r.result.contact;
@@ -132,6 +132,10 @@ void write_vehicle_outputs(OutputDir& out, const VehicleReport& r) {
            fmt::format("{} at {:g} km/h, {} tyre\n{}", r.model.name(), r.vcase.speed_kmh, r.vcase.tyre,
                        wrapped(r.prepared.road.describe())),
            {total, dyn, road});
+  // Last, so that the peak memory is the whole run's (the plot's series included), beside the estimate.
+  j["peak_memory_mb"] = peak_rss_mb();
+  if (r.estimate) j["estimate"] = estimate_json(*r.estimate);
+  std::ofstream(out.file("vehicle_summary.json")) << j.dump(2) << '\n';
 }
 
 std::string vehicle_summary_text(const VehicleReport& r) {

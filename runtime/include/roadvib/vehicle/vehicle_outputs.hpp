@@ -16,6 +16,7 @@ struct VehicleReport {
   const PreparedVehicle& prepared;
   const RunResult& result;
   const Linearisation& lin;
+  const Estimate* estimate = nullptr;  ///< made before the run (vehicle_summary.json "estimate")
 };
 
 /// Writes every file into `out` (staged: nothing is final until out.commit()).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "roadvib/common/csv.hpp"
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/vehicle/analyses.hpp"
 #include "roadvib/vehicle/integrator.hpp"
 #include "roadvib/vehicle/wheel_layout.hpp"
@@ -47,6 +48,11 @@ struct RunResult {
   long steps = 0, newton_iterations = 0, jacobians = 0;
   double wall_s = 0;
 };
+
+/// What run_vehicle and the stage's outputs will take: the tables' memory from the output rows and columns,
+/// the integration's time from the steps and the system's own evaluation timed here (residual and
+/// Jacobians at rest at t0), the outputs' time from the values written. Before the run allocates.
+Estimate estimate_vehicle_run(VehicleSystem& sys, const RunOptions& opt);
 
 /// Runs the system from static equilibrium at t0 (flat road under the wheels assumed there).
 RunResult run_vehicle(VehicleSystem& sys, const RunOptions& opt);
