@@ -1,18 +1,23 @@
 // The post-processing stage: its schema and the run (high-pass, PPV, spectra, one-third octaves, DIN 4150
-// values, plots) over the ground step's receivers.csv.
+// values, plots) over the ground step's receivers.csv, with its estimate made from the file's size and its
+// run.json (time and memory beside the estimate).
 #include "post_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/estimate.hpp"
 #include "roadvib/common/output_dir.hpp"
 #include "roadvib/common/plot.hpp"
+#include "roadvib/common/resources.hpp"
 #include "roadvib/post/din4150.hpp"
 #include "roadvib/post/receivers.hpp"
 #include "roadvib/post/spectrum.hpp"
@@ -94,6 +99,38 @@ void plot_receiver(const std::filesystem::path& png, const PostResult& r, const 
 }
 
 
+// The post stage's estimate, from the receivers file before it is parsed: its values (the header's columns,
+// the lines after it), the tables built from them and the outputs written. The constants are measured on this stage's runs: a value read (parsed into
+// the table), a value written, a plot (gnuplot), s; the tables' memory per value read (the table, the
+// filtered velocities, the spectra) and the process's base, MB.
+constexpr double kReadSecondsPerValue = 0.3e-6;
+constexpr double kWriteSecondsPerValue = 0.25e-6;
+constexpr double kPlotSeconds = 0.15;
+constexpr double kBytesPerValueRead = 20;
+constexpr double kBaseMb = 6;
+
+Estimate estimate_post(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string header;
+  std::getline(in, header);
+  const double columns = double(std::count(header.begin(), header.end(), ',') + 1);
+  // The rows: the lines after the header (a pass over the file, far quicker than parsing it).
+  double rows = 0;
+  std::vector<char> buf(1 << 20);
+  while (in.read(buf.data(), std::streamsize(buf.size())) || in.gcount() > 0)
+    rows += double(std::count(buf.begin(), buf.begin() + in.gcount(), '\n'));
+  const double values = rows * columns;
+  // Written: the filtered velocities (a third of the columns), their spectra (as many), the tables.
+  const double written = 2 * values / 3;
+  Estimate e;
+  // The base: the program and what the process holds now (earlier stages of a whole run).
+  e.add_memory("tables", kBytesPerValueRead * values / (1024.0 * 1024.0)).add_memory("base", std::max(kBaseMb, rss_mb()));
+  e.add_time("reading", kReadSecondsPerValue * values);
+  e.add_time("outputs", kWriteSecondsPerValue * written + 2 * kPlotSeconds);
+  e.basis = fmt::format("{:.0f} rows of {:.0f} columns", rows, columns);
+  return e;
+}
+
 }  // namespace
 
 void post_schema(Schema& s, PostCase& c) {
@@ -110,6 +147,17 @@ void post_schema(Schema& s, PostCase& c) {
 void run_post_stage(const PostCase& c) {
     if (c.receivers.empty()) throw InputError("--receivers", "required (the receiver histories CSV)");
     if (c.out.empty()) throw InputError("--out", "required (the output directory)");
+    // What it will take, from the file's rows and columns: refused when the tables would not fit.
+    const Stopwatch clock;
+    std::error_code exists_ec;
+    Estimate estimate;
+    if (std::filesystem::is_regular_file(c.receivers, exists_ec)) {
+      estimate = estimate_post(c.receivers);
+      std::printf("%s\n", format_estimate(estimate).c_str());
+      std::fflush(stdout);
+      require_memory(estimate, "--receivers", "fewer receivers or a coarser sampling of the file (the ground stage's "
+                                              "--output-dt-s)");
+    }
     // Everything is read and computed before the output directory exists: bad input leaves nothing.
     const Table t = read_csv(c.receivers);
     post::PostOptions po = c.options;
@@ -131,6 +179,15 @@ void run_post_stage(const PostCase& c) {
     for (const auto& rr : r.receivers)
       if (rr.distance_m && (!show->distance_m || std::abs(*rr.distance_m - 8) < std::abs(*show->distance_m - 8))) show = &rr;
     plot_receiver(out.file("velocity_" + show->name + ".png"), r, *show);
+    {
+      // The run's time and memory beside the estimate made before reading.
+      nlohmann::json j;
+      j["receivers"] = r.receivers.size(), j["samples"] = r.t_s.size();
+      j["seconds"] = clock.seconds(), j["peak_memory_mb"] = peak_rss_mb();
+      j["warnings"] = r.warnings;
+      j["estimate"] = estimate_json(estimate);
+      std::ofstream(out.file("run.json")) << j.dump(2) << "\n";
+    }
     out.commit();
 
     std::printf("%-10s %10s %10s %10s %10s %10s %8s %10s %8s\n", "receiver", "dist_m", "ppv_x", "ppv_y", "ppv_z",
@@ -142,7 +199,8 @@ void run_post_stage(const PostCase& c) {
     for (const auto& w : r.warnings) std::printf("warning: %s\n", w.c_str());
     std::printf("PPV in mm/s (free field; DIN 4150-3 values apply at foundations), high-pass %g Hz order %d\n",
                 c.options.highpass_hz, c.options.highpass_order);
-    std::printf("wrote %s (+ velocity_filtered.csv, spectra.csv, third_octave.csv, ppv_vs_distance.png, velocity_%s.png)\n",
+    std::printf("wrote %s (+ velocity_filtered.csv, spectra.csv, third_octave.csv, ppv_vs_distance.png, velocity_%s.png, "
+                "run.json)\n",
                 out.final_path("ppv.csv").c_str(), show->name.c_str());
   std::fflush(stdout);
 }
