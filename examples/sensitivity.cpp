@@ -8,8 +8,9 @@
 //   ./build/default/examples/sensitivity --case examples/cases/sensitivity.toml --out results/sens
 // Writes DIR/ppv_vs_distance.csv (distance_m, then <scenario>_ppv_z_mm_s per scenario (PPV = max |v_z|, paper
 // eq. 4), then <scenario>_ppv_vector_mm_s), DIR/ppv_vs_distance.png (Fig. 7: (a) shapes, (b) speeds), and
-// DIR/summary.json (per scenario the PPV arrays, seconds, peak memory, warnings; PPV(60)/PPV(30) per receiver
-// and its median; whether each other shape is below the trapezoid at every receiver beyond 2 m, as found).
+// DIR/summary.json (per scenario the PPV arrays, seconds, peak memory, their estimates, warnings; PPV(60)/PPV(30)
+// per receiver and its median; whether each other shape is below the trapezoid at every receiver beyond 2 m, as
+// found).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -223,6 +224,7 @@ int main(int argc, char** argv) {
       for (const auto& x : r.stages) st[x.name] = x.seconds;
       e["seconds"] = r.seconds(), e["cpu_seconds"] = r.cpu_seconds(), e["seconds_per_stage"] = st;
       e["peak_memory_mb"] = r.peak_memory_mb();
+      e["estimate"] = r.estimate_figures();  // the stages' own, made before their work
       e["warnings"] = r.warnings;
       sc[plan[i].name] = e;
       secs[plan[i].name] = r.seconds(), mem[plan[i].name] = r.peak_memory_mb();

@@ -392,6 +392,7 @@ int main(int argc, char** argv) {
       for (const auto& x : r.stages) st[x.name] = x.seconds;
       e["seconds"] = r.seconds(), e["cpu_seconds"] = r.cpu_seconds(), e["seconds_per_stage"] = st;
       e["peak_memory_mb"] = r.peak_memory_mb();
+      e["estimate"] = r.estimate_figures();  // the stages' own, made before their work
       e["green_tracks"] = green_tracks[i];
       e["warnings"] = r.warnings;
       sc[plan[i].name] = e;

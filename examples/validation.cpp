@@ -15,7 +15,8 @@
 // DIR/summary.json: receivers_m, ppv_mm_s {x, y, z, vector} (free field), din4150_3_guideline_mm_s (at
 // foundations), dominant_frequency_hz, kb_fmax, peak_dynamic_force_N (per axle), peak_dynamic_wheel_force_N
 // (per wheel, numbered front to rear and left to right), representative_data,
-// seconds and peak_memory_mb (per stage, total), warnings. Plots: vehicle/contact_forces.png,
+// seconds and peak_memory_mb (per stage, total), estimate (the stages' estimates of both, made before their
+// work), warnings. Plots: vehicle/contact_forces.png,
 // post/velocity_d8m.png (Fig. 6), post/ppv_vs_distance.png (Fig. 7).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     secs["cpu_total"] = r.cpu_seconds();
     s["seconds"] = secs;
     s["peak_memory_mb"] = mem;
+    s["estimate"] = r.estimate_figures();  // made by each stage before its work
     bool growth = false;
     for (const auto& st : r.stages) growth = growth || st.peak_is_growth;
     s["peak_memory_note"] = growth ? "the stages run in one process and the kernel refused to reset the high-water mark: "

@@ -44,6 +44,17 @@ void read_ppv(const fs::path& p, PipelineResult& r) {
   }
 }
 
+/// The "estimate" object a stage wrote into its summary (null when the file or the key is missing).
+json stage_estimate(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nullptr;
+  try {
+    return json::parse(in).value("estimate", json());
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
+
 }  // namespace
 
 double PipelineResult::seconds() const {
@@ -56,6 +67,19 @@ double PipelineResult::cpu_seconds() const {
   double s = 0;
   for (const auto& st : stages) s += st.cpu_seconds;
   return s;
+}
+
+json PipelineResult::estimate_figures() const {
+  json secs = json::object(), mem = json::object();
+  double total_s = 0, peak_mb = 0;
+  for (const auto& st : stages) {
+    const json e = estimates.value(st.name, json());
+    if (!e.is_object()) continue;
+    secs[st.name] = e.value("seconds", 0.0), mem[st.name] = e.value("memory_mb", 0.0);
+    total_s += e.value("seconds", 0.0), peak_mb = std::max(peak_mb, e.value("memory_mb", 0.0));
+  }
+  secs["total"] = total_s, mem["total"] = peak_mb;
+  return {{"seconds", secs}, {"memory_mb", mem}};
 }
 
 double PipelineResult::peak_memory_mb() const {
@@ -74,7 +98,17 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
     std::printf("%s", progress.c_str());
     std::fflush(stdout);
     const StageRun r = call_stage(name, log, progress, body);
-    std::printf(" %.1f s, peak %.0f MB\n", r.seconds, r.peak_memory_mb);
+    // The stage's estimate, made before its work, beside what it took.
+    const fs::path summary = name == "truck_over_bump"   ? dirs.vehicle / "vehicle_summary.json"
+                             : name == "ground_response" ? dirs.ground / "run.json"
+                                                         : dirs.post / "run.json";
+    const json e = stage_estimate(summary);
+    res.estimates[name] = e;
+    if (e.is_object())
+      std::printf(" %.1f s, peak %.0f MB (estimated %.1f s, %.0f MB)\n", r.seconds, r.peak_memory_mb,
+                  e.value("seconds", 0.0), e.value("memory_mb", 0.0));
+    else
+      std::printf(" %.1f s, peak %.0f MB\n", r.seconds, r.peak_memory_mb);
     std::fflush(stdout);
     res.stages.push_back(r);
   };
@@ -99,6 +133,8 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
   for (const auto& w : gj.value("warnings", json::array())) res.warnings.push_back("ground: " + w.get<std::string>());
   res.warnings.push_back(fmt::format("ground resolution {:g} Hz: content above it is not resolved",
                                      gj.value("fmax_hz", 0.0)));
+  for (const auto& w : res.warnings) std::printf("%swarning: %s\n", label.c_str(), w.c_str());
+  std::fflush(stdout);
   return res;
 }
 

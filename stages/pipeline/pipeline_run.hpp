@@ -25,13 +25,19 @@ struct PipelineResult {
   nlohmann::json peak_dynamic_force_N = nlohmann::json::array();        // per axle, N
   nlohmann::json peak_dynamic_wheel_force_N = nlohmann::json::array();  // per wheel, N
   std::vector<std::string> warnings;
+  /// Each stage's estimate as it wrote it before its work (its summary's "estimate" object; null if none).
+  nlohmann::json estimates = nlohmann::json::object();
+  /// {"seconds": {stage: s, "total": sum}, "memory_mb": {stage: MB, "total": the largest}} of the estimates,
+  /// for summary.json beside the measured seconds and peak_memory_mb.
+  nlohmann::json estimate_figures() const;
   double seconds() const;
   double cpu_seconds() const;
   double peak_memory_mb() const;
 };
 
-/// Runs the stages with their logs appended to `log`. `label` prefixes the progress lines ("stage 2/3 ...");
-/// a failing stage throws InputError naming it, after printing the end of its log.
+/// Runs the stages with their logs appended to `log`. `label` prefixes the progress lines ("stage 2/3 ...",
+/// each with its time and memory beside the stage's estimate) and the warnings printed after the stages; a
+/// failing stage throws InputError naming it, after printing the end of its log.
 PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const std::filesystem::path& log,
                             const std::string& label);
 
