@@ -190,7 +190,11 @@ PreparedVehicle prepare_checked(MultibodyModel& model, const VehicleCase& c, con
     tp.cam_c = c.cam_exponent;
     if (c.cam_ls_m) tp.cam_ls_m = *c.cam_ls_m;
     std::shared_ptr<const tyre::TyreModel> t = tyre::make_tyre(c.tyre, tp, profile, x_min, x_max);
-    for (auto& w : t->warnings())
+    std::vector<std::string> ws = t->warnings();
+    // The model's range against this run (speed, obstacle, steps), once per distinct message.
+    const tyre::RunConditions rc{v, c.dt_s, c.output_dt_s, x_min, x_max};
+    for (auto& m : tyre::validity_warnings(c.tyre, tp, *profile, rc)) ws.push_back(std::move(m));
+    for (auto& w : ws)
       if (std::find(pv.warnings.begin(), pv.warnings.end(), w) == pv.warnings.end()) pv.warnings.push_back(w);
     return t;
   };

@@ -47,6 +47,27 @@ class TyreModel {
   virtual std::vector<std::string> warnings() const { return {}; }
 };
 
+/// The limits of the tyre models' range (validity.cpp gives the grounds): the speed up to which the
+/// quasi-static models are taken to hold, km/h; the obstacle's height (the road's rise or fall along the
+/// path) over the unloaded radius; the steepest slope the point follower (no enveloping) takes as a road.
+inline constexpr double kQuasiStaticSpeedLimit_kmh = 100;
+inline constexpr double kObstacleHeightLimit = 0.5;
+inline constexpr double kPointFollowerSlopeLimit = 1.0;
+
+/// What a run asks of a tyre model: its speed, integration step and output step, and the stretch of road the
+/// wheel centre travels.
+struct RunConditions {
+  double speed_m_s = 0, dt_s = 0, output_dt_s = 0;
+  double x_min_m = 0, x_max_m = 0;
+};
+
+/// Warnings (empty when none) for a run beyond the range of the `kind` model with parameters `p` on `road`:
+/// a speed beyond kQuasiStaticSpeedLimit_kmh, an obstacle higher than kObstacleHeightLimit times the radius,
+/// a step under the point follower, an integration or output step too coarse for the road's shortest
+/// feature.
+std::vector<std::string> validity_warnings(const std::string& kind, const TyreParams& p, const road::Profile& road,
+                                           const RunConditions& run);
+
 /// kind "point" | "disc" | "cam". The disc and cam tabulate their envelopes along [x_min_m, x_max_m]
 /// (the wheel-centre path) once; evaluating outside it throws InputError("x_w_m").
 /// Bad parameters throw InputError naming the field ("k_N_m", "R0_m", ...; "tyre" for the kind).
