@@ -1,7 +1,9 @@
 // The ground stage's shared setup: option checks, the force file and its window, the box around the load
-// path, the resolution and damping report, the estimate (memory checked, time), and resolution.txt, case.toml
-// and run.json.
+// path, the plausibility warnings, the resolution and damping report, the estimate (memory checked, time),
+// and resolution.txt, case.toml and run.json.
 #include "ground_setup.hpp"
+
+#include "plausibility.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -164,6 +166,16 @@ GroundSetup prepare_ground(const GroundCase& c) {
                       "band): use at least 2 f_max", fc, c.fmax));
   s.damping_cutoff_hz = fc;
   s.wheels = wheels_text(forces, wheel_y);
+  // Plausibility, before any work: the forces, the wheels' speed, the receivers in the box.
+  s.warnings = force_warnings(forces, t0, t0 + dur, ms.soil);
+  ReceiverLayout layout;
+  for (double d : dist) layout.receivers.push_back({receiver_name(d), {c.receiver_x, -d}});
+  layout.x_min_m = ms.x_min_m + layer, layout.x_max_m = ms.x_max_m - layer;
+  layout.y_min_m = ms.y_min_m + layer, layout.y_max_m = ms.y_max_m - layer;
+  layout.wavelength_m = ms.soil.front().material.cs_m_s() / c.fmax;
+  for (auto& w : receiver_warnings(layout, wheel_y, dur, ms.soil)) s.warnings.push_back(std::move(w));
+  for (const auto& w : s.warnings) std::printf("warning: %s\n", w.c_str());
+  std::fflush(stdout);
   return s;
 }
 
@@ -247,7 +259,9 @@ void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, 
   }
   j["t_begin_s"] = s.t0_s, j["duration_s"] = s.duration_s;
   j["damping_model"] = s.damping_cutoff_hz > 0 ? "band-limited" : "kelvin-voigt", j["damping_cutoff_hz"] = s.damping_cutoff_hz;
-  j["fmax_hz"] = c.fmax, j["warnings"] = report.warnings;
+  std::vector<std::string> warnings = s.warnings;
+  warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
+  j["fmax_hz"] = c.fmax, j["warnings"] = warnings;
   j.update(extra);
   // The estimate made before the stepping, beside the measured figures (setup_s, stepping_s, peak_memory_mb,
   // the Green's functions' green_s and convolution_s) and the stage's whole time.

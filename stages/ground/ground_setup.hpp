@@ -1,7 +1,7 @@
 // What the ground stage's two routes share (the moving-load run and the Green's functions): the checked
 // options, the force file and its time window, the box around the load path and the receivers, the
-// resolution and damping report, the estimate (memory checked, time), and the run's files beside
-// receivers.csv.
+// plausibility warnings, the resolution and damping report, the estimate (memory checked, time), and the
+// run's files beside receivers.csv.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -32,6 +32,8 @@ struct GroundSetup {
   std::string wheels;                   ///< the loads line's wheels
   Stopwatch clock;                      ///< started when the stage began (the estimate's "setup so far")
   double rss_start_mb = rss_mb();       ///< resident when the stage began (the estimate's base)
+  /// Plausibility of the forces and the receivers (plausibility.hpp), printed when found; in run.json.
+  std::vector<std::string> warnings;
 };
 
 /// Checks the options (InputError naming each as the user wrote it), reads the force file and plans the box.
