@@ -25,7 +25,7 @@ constexpr double kEdgesPerTet = 1.25;
 // The mesher's memory per tetrahedron (CGAL's triangulation and complex while it meshes, the GroundMesh
 // after) and the process's base, MB; the meshing time per tetrahedron, from the same runs.
 constexpr double kBytesPerTet = 470;
-constexpr double kBaseMb = 12;
+constexpr double kBaseMb = 10;
 constexpr double kSecondsPerTet = 2.5e-5;
 
 /// The integral of 1 / h^3 over the interior (|p| < ri, z < 0) by an adaptive octree: a cell is split while
