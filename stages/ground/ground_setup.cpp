@@ -176,6 +176,7 @@ GroundSetup prepare_ground(const GroundCase& c) {
   for (auto& w : receiver_warnings(layout, wheel_y, dur, ms.soil)) s.warnings.push_back(std::move(w));
   for (const auto& w : s.warnings) std::printf("warning: %s\n", w.c_str());
   std::fflush(stdout);
+  s.rss_start_mb = rss_mb();
   return s;
 }
 
@@ -214,7 +215,7 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
   Estimate& e = out.estimate;
   e = sem::to_estimate(memory);
   if (runs == 0) e.set_memory("stepping", 0);  // every impulse run cached: no stepper
-  // The base: the program and what the process held when the stage began (earlier stages of a whole run).
+  // The base: the program, the forces and what the process held before (earlier stages of a whole run).
   e.set_memory("base", std::max(e.memory_part_mb("base"), s.rss_start_mb));
   for (const auto& m : extra.memory_mb) e.memory_mb.push_back(m);
   require_memory(e, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");

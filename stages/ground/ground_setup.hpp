@@ -31,7 +31,7 @@ struct GroundSetup {
   double damping_cutoff_hz = 0;         ///< 0: Kelvin-Voigt
   std::string wheels;                   ///< the loads line's wheels
   Stopwatch clock;                      ///< started when the stage began (the estimate's "setup so far")
-  double rss_start_mb = rss_mb();       ///< resident when the stage began (the estimate's base)
+  double rss_start_mb = 0;              ///< resident once the forces are read (the estimate's base)
   /// Plausibility of the forces and the receivers (plausibility.hpp), printed when found; in run.json.
   std::vector<std::string> warnings;
 };

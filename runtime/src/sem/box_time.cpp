@@ -127,8 +127,9 @@ BoxStepCost time_box_step(const ElasticBox& box, const std::vector<std::uint8_t>
       if (band_limited) vf[i] = e * vf[i] + (1 - e) * v[i];
     }
   };
-  cost.step_s = seconds_per_call(step, 3, 0.05);
-  cost.product_s = seconds_per_call([&] { box.subtract_internal_force(u.data(), damped_velocity, r.data()); });
+  // Several steps over a tenth of a second at least: the median is little disturbed by other load.
+  cost.step_s = seconds_per_call(step, 5, 0.1);
+  cost.product_s = seconds_per_call([&] { box.subtract_internal_force(u.data(), damped_velocity, r.data()); }, 3, 0.0);
   if (lts) {
     // The local time stepping operator's power iteration: one step's products per iteration.
     cost.setup_products = kStepperPowerIterations;

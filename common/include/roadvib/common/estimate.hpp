@@ -47,7 +47,7 @@ nlohmann::json estimate_json(const Estimate& e);
 /// Seconds per call of `work`: one untimed call (first touch of the memory, caches), then calls repeated until
 /// at least `min_calls` have run and `min_s` has passed (at most 1000); the median of the timed calls.
 template <class Work>
-double seconds_per_call(Work&& work, int min_calls = 3, double min_s = 0.02) {
+double seconds_per_call(Work&& work, int min_calls = 5, double min_s = 0.05) {
   using clock = std::chrono::steady_clock;
   work();
   std::vector<double> s;
