@@ -1,7 +1,8 @@
 // End to end on a tiny model: validation writes every stage's files and summary.json with the
 // contract keys; re-running ground_response from its resolved case.toml and postprocess from the ground's
 // receivers.csv reproduces the pipeline's files byte for byte; a bad option of a stage fails the pipeline
-// naming the stage, and nothing is left in the output directory.
+// naming the stage, and nothing is left in the output directory; the stages' plausibility warnings (1000 km/h,
+// forces a million times a tyre's) on screen and in summary.json, beside the stages' estimates.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "../support/files.hpp"
 
@@ -95,4 +97,66 @@ TEST(Pipeline, AFailingStageLeavesNothing) {
   EXPECT_NE(run(std::string(VALIDATION_EXE) + kTiny + " --ground-option=--patch-width-m=-1 --out " + out.string(), output), 0);
   EXPECT_NE(output.find("ground_response"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Pipeline, PlausibilityWarningsAndEstimatesReachSummaryJsonAndTheScreen) {
+  // 1000 km/h: the vehicle step's tyre models and the ground's soil are both far outside their range.
+  const fs::path out = fs::temp_directory_path() / ("roadvib_pipeline_1000kmh_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run(std::string(VALIDATION_EXE) +
+                    " --speed-kmh 1000 --fmax-hz 6 --receivers-m 0,8 --duration-s 0.1 --direct --ground-option=--depth-m=10"
+                    " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --out " + out.string(),
+                output),
+            0)
+      << output;
+  EXPECT_NE(output.find("warning: vehicle: 1000 km/h is beyond the tyre models' range"), std::string::npos) << output;
+  EXPECT_NE(output.find("(estimated "), std::string::npos) << output;  // each stage's line beside its estimate
+  const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
+  std::string warnings;
+  for (const auto& w : s["warnings"]) warnings += w.get<std::string>() + "\n";
+  EXPECT_NE(warnings.find("vehicle: 1000 km/h is beyond the tyre models' range"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("faster than the soil's slowest shear wave"), std::string::npos) << warnings;
+  // The stages' estimates beside the measured seconds and memory.
+  for (const char* stage : {"truck_over_bump", "ground_response", "postprocess", "total"}) {
+    EXPECT_GT(s["estimate"]["seconds"][stage].get<double>(), 0) << stage;
+    EXPECT_GT(s["estimate"]["memory_mb"][stage].get<double>(), 0) << stage;
+  }
+  // A force file a million times a tyre's, given to the ground and post stages.
+  const fs::path big = fs::temp_directory_path() / ("roadvib_pipeline_big_" + std::to_string(::getpid()) + ".csv");
+  {
+    std::ifstream in(out / "vehicle" / "contact_forces.csv");
+    std::ofstream o(big);
+    std::string line;
+    std::getline(in, line);
+    o << line << "\n";
+    std::vector<bool> force;
+    for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+      b = std::min(line.find(',', a), line.size());
+      force.push_back(line.compare(a, 2, "F_") == 0);
+    }
+    while (std::getline(in, line)) {
+      std::size_t c = 0;
+      for (std::size_t a = 0, b; a <= line.size(); a = b + 1, ++c) {
+        b = std::min(line.find(',', a), line.size());
+        const std::string v = line.substr(a, b - a);
+        o << (c ? "," : "") << (force[c] ? std::to_string(std::stod(v) * 1e6) : v);
+      }
+      o << "\n";
+    }
+  }
+  const fs::path out2 = fs::temp_directory_path() / ("roadvib_pipeline_big_out_" + std::to_string(::getpid()));
+  fs::remove_all(out2);
+  ASSERT_EQ(run(std::string(VALIDATION_EXE) + " --forces " + big.string() +
+                    " --fmax-hz 6 --receivers-m 0,8 --duration-s 0.1 --direct --ground-option=--depth-m=10"
+                    " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --out " + out2.string(),
+                output),
+            0)
+      << output;
+  const auto s2 = nlohmann::json::parse(slurp(out2 / "summary.json"));
+  std::string w2;
+  for (const auto& w : s2["warnings"]) w2 += w.get<std::string>() + "\n";
+  EXPECT_NE(w2.find("ground: wheel 1: a force of"), std::string::npos) << w2;
+  EXPECT_NE(w2.find("beyond any road vehicle's wheel"), std::string::npos) << w2;
+  fs::remove_all(out), fs::remove_all(out2), fs::remove(big);
 }

@@ -6,6 +6,8 @@ roadvib_add_gtest(test_sem_ground_model SOURCES test_ground_model.cpp LIBS roadv
 roadvib_add_gtest(test_sem_surface_snapshot SOURCES test_surface_snapshot.cpp LIBS roadvib_sem LABELS sem)
 if(TARGET roadvib_stage_ground)
   roadvib_add_gtest(test_ground_stage_wheels SOURCES test_ground_stage_wheels.cpp LIBS roadvib_stage_ground LABELS sem)
+  # The plausibility warnings of the forces and the receivers, before the run and in run.json.
+  roadvib_add_gtest(test_ground_plausibility SOURCES test_ground_plausibility.cpp LIBS roadvib_stage_ground LABELS sem)
   # The 3D truck through both stages: mirror symmetry of the ground response, the one-sided pothole.
   roadvib_add_gtest(test_truck_3d_ground SOURCES test_truck_3d_ground.cpp
                     LIBS roadvib_stage_ground roadvib_stage_vehicle LABELS sem)

@@ -3,7 +3,8 @@
 // key, negative mass or stiffness, v <= 0, zero-length obstacle, profile with x not increasing; a track
 // width for a 3D model, a road that differs between a planar model's wheels, a profile for a track that does
 // not exist, a model without tyres): each an error naming the item, a non-zero exit, and no output directory
-// left behind; implausible results (a wheel leaving the road, forces far beyond the static load) warned.
+// left behind; implausible results (a wheel leaving the road, forces far beyond the static load) and runs beyond
+// the tyre models' range (speed, obstacle height, a step under the point follower) warned.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -193,4 +194,34 @@ TEST(TruckOverBumpCli, ImplausibleResultsAreWarnedOnScreenAndInTheSummary) {
   ASSERT_EQ(b.status, 0) << b.output;
   EXPECT_EQ(b.output.find("times its static load"), std::string::npos) << b.output;
   fs::remove_all(out), fs::remove_all(base);
+}
+
+TEST(TruckOverBumpCli, TyreModelRangeIsWarnedOnScreenAndInTheSummary) {
+  // 1000 km/h (beyond the quasi-static tyre models), a 2 m plateau (four times the tyre radius), a step under
+  // the point follower: each warned on screen and in vehicle_summary.json, beside the estimate made before.
+  const std::pair<std::string, std::string> cases[] = {
+      {"--speed-kmh 1000", "1000 km/h is beyond the tyre models' range"},
+      {"--height-m 2", "times the tyre's unloaded radius"},
+      {"--tyre point --obstacle step", "the point follower has no enveloping"}};
+  for (const auto& [args, words] : cases) {
+    fs::path out = scratch("range");
+    CliRun r = run(args + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << args << "\n" << r.output;
+    const auto at = r.output.find(words);
+    ASSERT_NE(at, std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind("\nwarning: ", at) + 1, r.output.rfind('\n', at) + 1) << "on a warning line: " << args;
+    EXPECT_NE(r.output.find("estimate: "), std::string::npos) << r.output;
+    std::ifstream in(out / "vehicle_summary.json");
+    const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(json.find(words), std::string::npos) << args << "\n" << json;
+    EXPECT_NE(json.find("\"estimate\""), std::string::npos);
+    fs::remove_all(out);
+  }
+  // The validation case: no range warning.
+  fs::path base = scratch("range_base");
+  CliRun b = run("--out " + base.string());
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_EQ(b.output.find("beyond the tyre models"), std::string::npos) << b.output;
+  EXPECT_EQ(b.output.find("unloaded radius"), std::string::npos) << b.output;
+  fs::remove_all(base);
 }
