@@ -127,8 +127,8 @@ BoxStepCost time_box_step(const ElasticBox& box, const std::vector<std::uint8_t>
       if (band_limited) vf[i] = e * vf[i] + (1 - e) * v[i];
     }
   };
-  // Several steps over a tenth of a second at least: the median is little disturbed by other load.
-  cost.step_s = seconds_per_call(step, 5, 0.1);
+  // Several steps over a fifth of a second at least: their median is little disturbed by other load.
+  cost.step_s = seconds_per_call(step, 5, 0.2);
   cost.product_s = seconds_per_call([&] { box.subtract_internal_force(u.data(), damped_velocity, r.data()); }, 3, 0.0);
   if (lts) {
     // The local time stepping operator's power iteration: one step's products per iteration.

@@ -45,7 +45,8 @@ void require_memory(const Estimate& e, const std::string& option, const std::str
 nlohmann::json estimate_json(const Estimate& e);
 
 /// Seconds per call of `work`: one untimed call (first touch of the memory, caches), then calls repeated until
-/// at least `min_calls` have run and `min_s` has passed (at most 1000); the median of the timed calls.
+/// at least `min_calls` have run and `min_s` has passed (at most 1000); the median of the timed calls (the
+/// machine as it is now: a few calls disturbed by other load do not count).
 template <class Work>
 double seconds_per_call(Work&& work, int min_calls = 5, double min_s = 0.05) {
   using clock = std::chrono::steady_clock;
