@@ -12,6 +12,9 @@
 
 namespace roadvib::vehicle {
 
+/// The longest stretch of road a vehicle run covers (the tyres tabulate it at millimetre steps).
+constexpr double kMaxRoadStretch_m = 20e3;
+
 namespace {
 
 bool unit_is(std::string_view u, std::initializer_list<std::string_view> any) {
@@ -155,6 +158,18 @@ PreparedVehicle prepare_checked(MultibodyModel& model, const VehicleCase& c, con
 
   // The road under each tyre, over the stretch the wheels travel.
   const double x_min = x_rear - 2 * R0 - 1.0, x_max = x_front + v * pv.run.duration_s + 2 * R0 + 1.0;
+  // The tyres tabulate the road over this stretch at millimetre steps: a stretch of thousands of kilometres
+  // (a profile point at 1e9 m, a duration of years) would not fit, so it is refused before any table.
+  if (x_max - x_min > kMaxRoadStretch_m) {
+    const bool from_duration = c.duration_s.has_value();
+    throw InputError(from_duration ? "--duration-s" : (c.road.kind == "csv" ? "--profile-csv" : "--length-m"),
+                     fmt::format("the wheels would travel {:.4g} m of road ({:g} s at {:g} km/h{}), more than the {:g} km "
+                                 "the tyre models tabulate: {}",
+                                 x_max - x_min, pv.run.duration_s, c.speed_kmh,
+                                 from_duration ? "" : fmt::format(", to the obstacle's end at x = {:g} m", x_last),
+                                 kMaxRoadStretch_m / 1e3,
+                                 from_duration ? "give a shorter --duration-s" : "give a shorter road profile"));
+  }
   if (c.road.roughness) {
     spec.roughness = c.road.roughness;
     spec.roughness->table_x_min_m = x_min;
