@@ -1,16 +1,19 @@
 // Identity texts of runs: their hash and their first difference (see the header).
 #include "roadvib/common/text_key.hpp"
 
-#include <cstdint>
 #include <fmt/format.h>
 #include <sstream>
 
 namespace roadvib {
 
+std::uint64_t fnv1a_update(std::uint64_t h, const void* p, std::size_t n) {
+  const auto* b = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * kFnv1aPrime;
+  return h;
+}
+
 std::string text_hash(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
+  return fmt::format("{:016x}", fnv1a_update(kFnv1aBasis, text.data(), text.size()));
 }
 
 std::string first_difference(const std::string& stored, const std::string& current) {

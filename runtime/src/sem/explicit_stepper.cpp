@@ -52,7 +52,7 @@ double stable_step_s(const ElasticBox& box, double lambda_max, double tau) {
   bool all_damped = true;
   for (const auto& r : box.regions()) beta = std::max(beta, r.beta_s), all_damped = all_damped && r.beta_s > 0;
   if (beta == 0) return 2 / w;
-  const double wd = all_damped ? w : std::sqrt(1.05 * max_eigenvalue(box, 60, true));
+  const double wd = all_damped ? w : std::sqrt(1.05 * max_eigenvalue(box, kStabilityIterations, true));
   if (tau > 0) return std::min(2 / w, 2 / (wd * std::sqrt(1 + beta / tau)));  // band-limited damping (header)
   // The lagged limit of fem::lagged_damping_limit_s in the form 2 / w (sqrt(1 + xi^2) - xi): the same value
   // but for rounding, and the box's steps (and its results to the last digit) are those of this form.
@@ -130,11 +130,39 @@ ExplicitStepper::ExplicitStepper(const ElasticBox& box, double dt_s, double lamb
 
 ExplicitStepper::ExplicitStepper(const ElasticBox& box, double dt_s, const LocalTimeStepping& lts, double tau)
     : box_(box), dt_(dt_s), p_(lts.substeps) {
+  require(dt_s > 0, "--dt-s", "must be positive");
+  init_factors(tau);
+  const std::vector<std::uint8_t> coarse = init_local_time_stepping(lts);
+  // Stability: the coarse step's damped bound (the soil's beta), and the LTS operator's spectrum (undamped).
+  dt_stable_ = lts.coarse_stable_dt_s > 0 ? lts.coarse_stable_dt_s
+                                          : stable_step_s(box, 1.05 * max_eigenvalue(box, box.element_set(coarse)), tau);
+  // Power iteration finds the eigenvalue of largest modulus: a large negative one (fine modes beyond their
+  // limit make A_p negative, an exponential growth) fails as surely as one above 4 / dt^2.
+  const double lambda_lts = 1.05 * std::abs(lts_operator_eigenvalue(kStabilityIterations));
+  lts_ratio_ = dt_ * dt_ * lambda_lts / 4;
+  require(dt_s <= dt_stable_ && lts_ratio_ < 1, "--dt-s",
+          fmt::format("the explicit step {:.4g} s with {} substeps is unstable (coarse limit {:.4g} s; dt^2 lambda / 4 of "
+                      "the local time stepping operator {:.3g}, must stay below 1)",
+                      dt_s, p_, dt_stable_, lts_ratio_));
+}
+
+ExplicitStepper::ExplicitStepper(const ElasticBox& box, double dt_s, const LocalTimeStepping* lts, double tau,
+                                 Unchecked)
+    : box_(box), dt_(dt_s), dt_stable_(dt_s), p_(lts ? lts->substeps : 1) {
+  init_factors(tau);
+  if (lts) init_local_time_stepping(*lts);
+}
+
+ExplicitStepper ExplicitStepper::unchecked(const ElasticBox& box, double dt_s, const LocalTimeStepping* lts,
+                                           double damping_tau_s) {
+  return ExplicitStepper(box, dt_s, lts, damping_tau_s, Unchecked{});
+}
+
+std::vector<std::uint8_t> ExplicitStepper::init_local_time_stepping(const LocalTimeStepping& lts) {
+  const ElasticBox& box = box_;
   const BoxGrid& g = box.grid();
   if (lts.fine_element.size() != g.n_elements() || lts.substeps < 1)
     throw std::invalid_argument("ExplicitStepper: local time stepping needs one flag per element and substeps >= 1");
-  require(dt_s > 0, "--dt-s", "must be positive");
-  init_factors(tau);
   const std::size_t N = std::size_t(g.order);
   auto for_nodes = [&](std::size_t e, auto&& fn) {
     const std::size_t ex = e % g.nex(), ey = (e / g.nex()) % g.ney(), ez = e / (g.nex() * g.ney());
@@ -172,17 +200,7 @@ ExplicitStepper::ExplicitStepper(const ElasticBox& box, double dt_s, const Local
   uc_.assign(n, 0), zf_.assign(n, 0), y_.assign(n, 0), d_.assign(n, 0), d_prev_.assign(n, 0), w_.assign(n, 0);
   const auto ch = lts_chebyshev(p_, kLtsNu);
   lts_delta_ = ch.delta, lts_alpha_ = dt_ * dt_ / (2 * ch.slope);
-  // Stability: the coarse step's damped bound (the soil's beta), and the LTS operator's spectrum (undamped).
-  dt_stable_ = lts.coarse_stable_dt_s > 0 ? lts.coarse_stable_dt_s
-                                          : stable_step_s(box, 1.05 * max_eigenvalue(box, box.element_set(coarse)), tau);
-  // Power iteration finds the eigenvalue of largest modulus: a large negative one (fine modes beyond their
-  // limit make A_p negative, an exponential growth) fails as surely as one above 4 / dt^2.
-  const double lambda_lts = 1.05 * std::abs(lts_operator_eigenvalue(60));
-  lts_ratio_ = dt_ * dt_ * lambda_lts / 4;
-  require(dt_s <= dt_stable_ && lts_ratio_ < 1, "--dt-s",
-          fmt::format("the explicit step {:.4g} s with {} substeps is unstable (coarse limit {:.4g} s; dt^2 lambda / 4 of "
-                      "the local time stepping operator {:.3g}, must stay below 1)",
-                      dt_s, p_, dt_stable_, lts_ratio_));
+  return coarse;
 }
 
 void ExplicitStepper::fine_substeps(const double* u, std::vector<double>& r) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "roadvib/common/error.hpp"
+#include "roadvib/common/text_key.hpp"
 
 namespace roadvib::sem {
 
@@ -15,17 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr char kFormat[] = "roadvib-checkpoint-1\n";
-constexpr std::uint64_t kFnvBasis = 14695981039346656037ull, kFnvPrime = 1099511628211ull;
 static_assert(std::endian::native == std::endian::little, "checkpoints are written little-endian");
-
-std::uint64_t fnv(std::uint64_t h, const void* p, std::size_t n) {
-  const auto* b = static_cast<const unsigned char*>(p);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * kFnvPrime;
-  return h;
-}
 }  // namespace
 
-CheckpointWriter::CheckpointWriter(fs::path file) : file_(std::move(file)), hash_(kFnvBasis) {
+CheckpointWriter::CheckpointWriter(fs::path file) : file_(std::move(file)), hash_(kFnv1aBasis) {
   std::error_code ec;
   if (file_.has_parent_path()) fs::create_directories(file_.parent_path(), ec);
   tmp_ = file_;
@@ -45,7 +39,7 @@ CheckpointWriter::~CheckpointWriter() {
 void CheckpointWriter::bytes(const void* p, std::size_t n) {
   if (n && std::fwrite(p, 1, n, f_) != n)
     throw std::runtime_error("cannot write the checkpoint " + tmp_.string() + ": " + std::strerror(errno));
-  hash_ = fnv(hash_, p, n);
+  hash_ = fnv1a_update(hash_, p, n);
 }
 
 void CheckpointWriter::put(std::uint64_t v) { bytes(&v, sizeof v); }
@@ -74,13 +68,13 @@ void CheckpointWriter::commit() {
 }
 
 CheckpointReader::CheckpointReader(fs::path file, std::string item)
-    : file_(std::move(file)), item_(std::move(item)), hash_(kFnvBasis) {
+    : file_(std::move(file)), item_(std::move(item)), hash_(kFnv1aBasis) {
   f_ = std::fopen(file_.c_str(), "rb");
   if (!f_) throw InputError(item_, "cannot read the checkpoint " + file_.string() + ": " + std::strerror(errno));
   char head[sizeof kFormat - 1];
   if (std::fread(head, 1, sizeof head, f_) != sizeof head || std::memcmp(head, kFormat, sizeof head) != 0)
     damaged("it does not start with the format line of a roadvib checkpoint");
-  hash_ = fnv(hash_, head, sizeof head);
+  hash_ = fnv1a_update(hash_, head, sizeof head);
 }
 
 CheckpointReader::~CheckpointReader() {
@@ -93,7 +87,7 @@ void CheckpointReader::damaged(const std::string& what) const {
 
 void CheckpointReader::bytes(void* p, std::size_t n) {
   if (n && std::fread(p, 1, n, f_) != n) damaged("it ends early");
-  hash_ = fnv(hash_, p, n);
+  hash_ = fnv1a_update(hash_, p, n);
 }
 
 std::uint64_t CheckpointReader::get_u64() {

@@ -3,12 +3,20 @@
 // a stored result is not this run's.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace roadvib {
 
-/// 16 lowercase hex digits of the FNV-1a 64-bit hash of `text` (Fowler, Noll and Vo; offset basis
-/// 14695981039346656037, prime 1099511628211).
+/// FNV-1a 64-bit offset basis and prime (Fowler, Noll and Vo).
+inline constexpr std::uint64_t kFnv1aBasis = 14695981039346656037ull;
+inline constexpr std::uint64_t kFnv1aPrime = 1099511628211ull;
+
+/// The FNV-1a hash `h` continued over `n` bytes at `p` (start from kFnv1aBasis).
+std::uint64_t fnv1a_update(std::uint64_t h, const void* p, std::size_t n);
+
+/// 16 lowercase hex digits of the FNV-1a 64-bit hash of `text`.
 std::string text_hash(const std::string& text);
 
 /// The first line where a stored key `stored` and this run's key `current` differ:

@@ -1,8 +1,8 @@
 // What a spectral-element box run will take in time, from its sizes and a short timing of its own kernel on
 // the model once it is built (before the stepper allocates): one step of ExplicitStepper (the stiffness
 // product over every element, the per-DOF passes of the leapfrog update, and with local time stepping p
-// products over the elements that touch the road's DOFs with their passes), done a few times on arrays of the
-// model's size and timed. That step's time times the number of steps is the stepping time; the stepper's own
+// products over the elements that touch the road's DOFs with their passes), done a few times by a stepper
+// built without its stability checks, and timed. That step's time times the number of steps is the stepping time; the stepper's own
 // setup (the power iterations of its stability checks) is counted in steps of the same work.
 #pragma once
 
@@ -28,8 +28,8 @@ struct BoxStepCost {
   std::string basis() const;
 };
 
-/// Times one step on `box` with arrays of its size (as many as the stepper allocates, released here: the peak
-/// memory is not raised). fine_element: the local time stepping's fine elements (empty: none) with
+/// Times one step on `box` by ExplicitStepper::unchecked (its arrays are released here before the run's stepper
+/// allocates: the peak memory is not raised). fine_element: the local time stepping's fine elements (empty: none) with
 /// `substeps`; band_limited: the stepper keeps a low-passed velocity.
 BoxStepCost time_box_step(const ElasticBox& box, const std::vector<std::uint8_t>& fine_element = {}, int substeps = 1,
                           bool band_limited = false);

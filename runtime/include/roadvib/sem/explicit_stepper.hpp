@@ -40,11 +40,14 @@
 
 namespace roadvib::sem {
 
+/// Power iterations of the stepper's stability checks.
+inline constexpr int kStabilityIterations = 60;
+
 /// omega_max^2 of M^-1 K (power iteration with `iterations` products; a slight under-estimate); with
 /// damped_only, of the damped elements' stiffness alone.
-double max_eigenvalue(const ElasticBox& box, int iterations = 60, bool damped_only = false);
+double max_eigenvalue(const ElasticBox& box, int iterations = kStabilityIterations, bool damped_only = false);
 /// The same over the elements of a set.
-double max_eigenvalue(const ElasticBox& box, const ElementSet& set, int iterations = 60);
+double max_eigenvalue(const ElasticBox& box, const ElementSet& set, int iterations = kStabilityIterations);
 
 /// Stable step of the scheme above from omega_max^2 of all elements (before any safety factor); the
 /// damped part's eigenvalue is estimated here (raised 5 %) when some region is damped.
@@ -85,6 +88,10 @@ class ExplicitStepper {
   /// With local time stepping (lts.substeps >= 1); throws InputError("--dt-s") if the LTS operator's largest
   /// eigenvalue (power iteration) or the coarse damped bound rules dt out.
   ExplicitStepper(const ElasticBox& box, double dt_s, const LocalTimeStepping& lts, double damping_tau_s = 0);
+  /// A stepper without any stability check (no eigenvalue estimate; with local time stepping when lts is
+  /// given): its steps cost what a checked one's cost, for timing a model before it runs.
+  static ExplicitStepper unchecked(const ElasticBox& box, double dt_s, const LocalTimeStepping* lts,
+                                   double damping_tau_s);
 
   /// One step with the external nodal forces of time t_n given as (dof, N) pairs (summed when repeated).
   /// The step's loads and new velocities are checked: std::runtime_error at the step where one stops being
@@ -112,7 +119,11 @@ class ExplicitStepper {
   double lts_stability_ratio() const { return lts_ratio_; }
 
  private:
+  struct Unchecked {};
+  ExplicitStepper(const ElasticBox& box, double dt_s, const LocalTimeStepping* lts, double damping_tau_s, Unchecked);
   void init_factors(double damping_tau_s);
+  /// The fine and substep DOF sets and the Chebyshev factors; returns the coarse elements' flags.
+  std::vector<std::uint8_t> init_local_time_stepping(const LocalTimeStepping& lts);
   [[noreturn]] void report_non_finite(const std::vector<std::pair<std::size_t, double>>& f_ext) const;
   std::string dof_position(std::size_t dof) const;  // "(x, y, z) m, direction"
   void update(std::size_t n);  // v, u (and the low-passed velocity) from r_
