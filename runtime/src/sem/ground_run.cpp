@@ -59,18 +59,23 @@ void link_or_copy(const fs::path& from, const fs::path& to) {
 }
 
 /// What the stepping loop carries besides the stepper: the next step, the records, the open block of the
-/// block means, the snapshots written.
+/// block means, how many of the snapshots written the checkpoint store already holds.
 struct LoopState {
   std::size_t next_step = 0;
   std::vector<double> block_sum;
   double block_t = 0;
+  std::size_t snapshots_kept = 0;
 };
 
-void write_checkpoint(const CheckpointPolicy& cp, const LoopState& ls, std::size_t n_steps, double dt,
+void write_checkpoint(const CheckpointPolicy& cp, LoopState& ls, std::size_t n_steps, double dt,
                       const ExplicitStepper* stepper, const ground::ReceiverRecorder& rec, const BoxSnapshots* snaps,
                       OutputDir* dir) {
-  if (snaps)
-    for (const auto& [t, file] : snaps->written()) link_or_copy(dir->file(file), snapshot_store(cp.file) / file);
+  // Only the snapshots written since the last checkpoint are linked: the store keeps the earlier ones.
+  if (snaps) {
+    const auto& written = snaps->written();
+    for (; ls.snapshots_kept < written.size(); ++ls.snapshots_kept)
+      link_or_copy(dir->file(written[ls.snapshots_kept].second), snapshot_store(cp.file) / written[ls.snapshots_kept].second);
+  }
   CheckpointWriter w(cp.file);
   w.put(cp.key);
   w.put(std::uint64_t(ls.next_step)), w.put(std::uint64_t(n_steps)), w.put(dt);
@@ -131,6 +136,7 @@ LoopState read_checkpoint(const CheckpointPolicy& cp, std::size_t n_steps, doubl
       fs::remove(staged, ec);
       link_or_copy(kept, staged);
     }
+    ls.snapshots_kept = written.size();
     snaps->resume(calls, written);
   }
   return ls;
