@@ -184,7 +184,7 @@ void check_ground_case(const GroundCase& c) {
                                    "the smallest box that reaches it needs about {:.0f} MB, more than the {:.0f} MB "
                                    "available; nearer receivers, a lower --fmax-hz or a larger --size-m",
                                    far, least.total_mb(), avail));
-    sem::require_memory(least, "--fmax-hz", "a lower --fmax-hz, fewer --points-per-wavelength, a larger --size-m or smaller margins");
+    sem::require_memory(least, c.size > 0 ? "--size-m" : "--fmax-hz", "a lower --fmax-hz, fewer --points-per-wavelength, a larger --size-m or smaller margins");
   }
 }
 
@@ -301,7 +301,8 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
   // The base: the program, the forces and what the process held before (earlier stages of a whole run).
   e.set_memory("base", std::max(e.memory_part_mb("base"), s.rss_start_mb));
   for (const auto& m : extra.memory_mb) e.memory_mb.push_back(m);
-  require_memory(e, "--fmax-hz", "a lower --fmax-hz, smaller margins or fewer receivers");
+  require_memory(e, c.size > 0 ? "--size-m" : "--fmax-hz",
+                 "a lower --fmax-hz (or a larger --size-m), smaller margins or fewer receivers");
   const bool band_limited = steps.damping_tau_s > 0;
   const sem::BoxStepCost cost =
       runs > 0 ? sem::time_box_step(model.box, steps.fine_element, steps.substeps, band_limited) : sem::BoxStepCost{};

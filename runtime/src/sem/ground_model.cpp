@@ -89,7 +89,8 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
   }
   g.z_m = z;
   // The model and the stepper's state, before the model is allocated (box_memory.hpp).
-  require_memory(estimate_box_memory(g.n_nodes(), 0, 0, false, false), "--fmax-hz",
+  // Named by the option that set the element size: --size-m where the user gave it.
+  require_memory(estimate_box_memory(g.n_nodes(), 0, 0, false, false), s.size_m > 0 ? "--size-m" : "--fmax-hz",
                  "a lower --fmax-hz, fewer --points-per-wavelength, a larger --size-m or smaller margins");
   // The x, y faces and the bottom absorb (default faces).
 
