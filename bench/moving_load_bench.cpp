@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   std::string out = "/tmp/roadvib_bench_moving_load", receivers = "4,8,12,16,20,24", layer = "none";
   std::string damping = "band-limited", method = "direct", green_cache;
   std::string soil = "1.5,130,260,1800,0.06;2.5,180,360,1850,0.06;inf,250,500,1900,0.06";
-  double fmax = 50, speed = 30, margin = -1, y_margin = -1, depth = -1, size = 0;
+  double fmax = 50, speed = 30, margin = -1, y_margin = -1, depth = -1, size = 0, growth = 0, amplitude = 0;
   reference::LayeredSettings ref_settings;
   app.add_option("--out", out, "work directory (overwritten)");
   app.add_option("--fmax-hz", fmax, "resolution target, Hz (50); the comparison low-pass is 0.8 f_max");
@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
   app.add_option("--receivers-m", receivers, "receiver distances from the centre line, m");
   app.add_option("--soil", soil, "soil layers h,cs,cp,rho,eta (ground_response's --soil)");
   app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness");
+  app.add_option("--absorbing-growth", growth, "the ground stage's element growth through the absorbing layer (default: the stage's)");
+  app.add_option("--absorbing-amplitude", amplitude, "the ground stage's absorbing layer: amplitude left after a round trip (default: the stage's)");
   app.add_option("--margin-m", margin, "the ground stage's x margin, m (default: the stage's)");
   app.add_option("--y-margin-m", y_margin, "the ground stage's y margin, m (default: the stage's)");
   app.add_option("--method", method, "the ground stage's route: direct (moving-load run) | green (Green's functions)");
@@ -92,6 +94,8 @@ int main(int argc, char** argv) {
   if (margin >= 0) gc.margin = margin;
   if (y_margin >= 0) gc.y_margin = y_margin;
   if (depth >= 0) gc.depth = depth;
+  if (growth > 0) gc.absorbing_growth = growth;
+  if (amplitude > 0) gc.absorbing_amplitude = amplitude;
   gc.size = size, gc.damping = damping, gc.method = method, gc.green_cache = green_cache;
   const auto gr = stage("ground_response", [&] { stages::run_ground_stage(gc); });
 

@@ -10,8 +10,8 @@
 //       (the paper's kind of model; runtime/hemisphere).
 // Writes DIR/receivers.csv (receivers.csv layout), DIR/case.toml (the resolved options), DIR/run.json (sizes,
 // time and peak memory beside the estimate made before the run), and for a homogeneous
-// undamped run DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013), otherwise (layers
-// or damping) DIR/layered_error.csv and DIR/layered_reference.csv (layered-soil reference: exact layer
+// undamped run of a point force DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013),
+// otherwise (layers, damping or --source-radius-m) DIR/layered_error.csv and DIR/layered_reference.csv (layered-soil reference: exact layer
 // stiffness matrices, wavenumber integration; tests/reference/layered.hpp).
 // Every option can come from a TOML case file (--case FILE): keys are the option names in snake_case.
 #include <CLI/CLI.hpp>
@@ -43,7 +43,7 @@ struct Options {
   double cs = 150, cp = 300, rho = 1900;
   std::string layers, betas, receivers = "4,8,12,16,20,24", out, mesh = "box", symmetry = "quarter";
   std::string absorbing_layer = "auto";
-  double depth = 0, absorbing_amplitude = 0.1, absorbing_growth = sem::kAutoLayerGrowth;
+  double depth = 0, absorbing_amplitude = 0.1, absorbing_growth = sem::kAutoLayerGrowth, source_radius = 0;
   double f0 = 15, t0 = 0, force = 1000, duration = 0, fmax = 0, dt = 0, size = 0, extent = 0, radius = 30, ppw = 6;
   int order = 0, snapshot_every = 0;
   bool reflection_check = false;
@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
   opts.add("absorbing_amplitude", o.absorbing_amplitude, "box: amplitude left after a shear wave's round trip through the absorbing layer");
   opts.add("absorbing_growth", o.absorbing_growth, "box: element size at the box faces over the size inside (the elements grow through the absorbing layer)");
   opts.add("reflection_check", o.reflection_check, "box: measure the border's reflection of a surface wave first (a plane-strain slab of the same soil, grid and layer; some seconds)");
+  opts.add("source_radius_m", o.source_radius, "box: the force spread as a Gaussian pressure F exp(-r^2/a^2) / (pi a^2) of "
+                  "this radius a, m (0: a point force); the reference takes the same load");
   opts.add("symmetry", o.symmetry, "box: quarter (symmetry planes x = 0, y = 0) | none");
   opts.add("radius_m", o.radius, "hemisphere: radius, shell included, m");
   opts.add("scheme", o.scheme, "hemisphere: implicit (Newmark, consistent mass) | explicit (central difference, lumped mass)");
@@ -123,10 +125,12 @@ int main(int argc, char** argv) {
       bc.absorbing_layer_m = ground::absorbing_layer_thickness(o.absorbing_layer, "--absorbing-layer-m", -1.0);  // -1: automatic
       bc.absorbing_amplitude = o.absorbing_amplitude;
       bc.absorbing_growth = o.absorbing_growth;
+      bc.source_radius_m = o.source_radius;
       bc.snapshot_every = o.snapshot_every, bc.snapshot_part = o.snapshot_part;
       bc = sem::resolved(bc);
       o.order = bc.order;
     } else {
+      require(o.source_radius == 0, "--source-radius-m", "the hemisphere takes a point force only (give 0)");
       for (const auto& l : layers) hc.layers.push_back({l.thickness_m, l.material});
       hc.f0_hz = o.f0, hc.t0_s = o.t0, hc.force_N = o.force, hc.receiver_distances_m = distances;
       hc.duration_s = o.duration, hc.fmax_hz = o.fmax, hc.dt_s = o.dt, hc.radius_m = o.radius, hc.size_m = o.size;
@@ -197,7 +201,7 @@ int main(int argc, char** argv) {
     for (const auto& l : layers)
       same = same && l.material.E_Pa == layers[0].material.E_Pa && l.material.nu == layers[0].material.nu &&
              l.material.rho_kg_m3 == layers[0].material.rho_kg_m3 && l.material.beta_s == 0;
-    if (same) {
+    if (same && o.source_radius == 0) {
       std::vector<lamb::ReceiverTrace> traces;
       for (std::size_t r = 0; r < names.size(); ++r) traces.push_back({names[r], distances[r], &vz[r], &vr[r]});
       const auto& m = layers[0].material;
@@ -205,14 +209,15 @@ int main(int argc, char** argv) {
       write_csv(dir.file("lamb_error.csv"), err.errors);
       write_csv(dir.file("lamb_reference.csv"), err.reference);
     } else {
-      // Layered or damped soil: the layered-soil reference (tests/reference/layered.hpp).
+      // Layered or damped soil, or a spread load: the layered-soil reference (tests/reference/layered.hpp),
+      // with the same Gaussian load.
       reference::LayeredHalfSpace soil;
       for (const auto& l : layers)
         soil.layers.push_back({l.thickness_m, l.material.cs_m_s(), l.material.cp_m_s(), l.material.rho_kg_m3,
                                l.material.beta_s});
       std::vector<lamb::ReceiverTrace> traces;
       for (std::size_t r = 0; r < names.size(); ++r) traces.push_back({names[r], distances[r], &vz[r], &vr[r]});
-      const auto err = lamb::layered_errors(soil, f0, t0, F0, t, traces, std::cout);
+      const auto err = lamb::layered_errors(soil, f0, t0, F0, t, traces, std::cout, o.source_radius);
       write_csv(dir.file("layered_error.csv"), err.errors);
       write_csv(dir.file("layered_reference.csv"), err.reference);
     }

@@ -67,7 +67,8 @@ LambErrors lamb_errors(double cs, double cp, double rho, double f0, double t0, d
 }
 
 LambErrors layered_errors(const reference::LayeredHalfSpace& soil, double f0, double t0, double F0,
-                          const std::vector<double>& t, const std::vector<ReceiverTrace>& traces, std::ostream& log) {
+                          const std::vector<double>& t, const std::vector<ReceiverTrace>& traces, std::ostream& log,
+                          double load_radius_m) {
   double cp_max = 0, cr_min = std::numeric_limits<double>::infinity();
   for (const auto& l : soil.layers) {
     cp_max = std::max(cp_max, l.cp_m_s);
@@ -76,14 +77,17 @@ LambErrors layered_errors(const reference::LayeredHalfSpace& soil, double f0, do
   }
   std::vector<double> r;
   for (const auto& tr : traces) r.push_back(tr.distance_m > 0 ? tr.distance_m : 1.0);
-  const auto s = reference::resolved_settings(soil, r, f0, t);
+  reference::LayeredSettings given;
+  given.load_radius_m = load_radius_m;
+  const auto s = reference::resolved_settings(soil, r, f0, t, given);
   const auto v = reference::layered_ricker_velocity(soil, r, f0, t0, F0, t, s);
   log << fmt::format("relative L2 error of the surface velocity against the layered-soil reference (exact layer "
                      "stiffness matrices, discrete wavenumber integration at complex frequency; dk {:.4g} /m, "
-                     "k_max {:.4g} /m, period {:.3g} s, f_max {:.3g} Hz):\n"
+                     "k_max {:.4g} /m, period {:.3g} s, f_max {:.3g} Hz{}):\n"
                      "  window = P arrival (fastest Cp) - 1.5/f0 .. Rayleigh arrival (slowest layer) + 1.5/f0;  "
                      "record = 0 .. end of run\n",
-                     s.dk_per_m, s.kmax_per_m, s.period_s, s.fmax_hz);
+                     s.dk_per_m, s.kmax_per_m, s.period_s, s.fmax_hz,
+                     s.load_radius_m > 0 ? fmt::format("; Gaussian load of radius {:g} m", s.load_radius_m) : "");
   return trace_errors([&](std::size_t i) { return v[i]; }, cp_max, cr_min, f0, t0, t, traces, log);
 }
 

@@ -33,8 +33,10 @@ struct LambErrors {
 LambErrors lamb_errors(double cs_m_s, double cp_m_s, double rho_kg_m3, double f0_hz, double t0_s, double force_N,
                        const std::vector<double>& t_s, const std::vector<ReceiverTrace>& traces, std::ostream& log);
 
-/// The same against the layered-soil reference (any layers, stiffness-proportional damping).
+/// The same against the layered-soil reference (any layers, stiffness-proportional damping; a point force, or a
+/// Gaussian pressure of radius load_radius_m > 0).
 LambErrors layered_errors(const reference::LayeredHalfSpace& soil, double f0_hz, double t0_s, double force_N,
-                          const std::vector<double>& t_s, const std::vector<ReceiverTrace>& traces, std::ostream& log);
+                          const std::vector<double>& t_s, const std::vector<ReceiverTrace>& traces, std::ostream& log,
+                          double load_radius_m = 0);
 
 }  // namespace roadvib::lamb

@@ -42,18 +42,34 @@ void validate(const LayeredHalfSpace& model) {
 
 namespace detail {
 
-WavenumberGrid wavenumber_grid(const std::vector<double>& r_m, double dk, double kmax) {
+WavenumberGrid wavenumber_grid(const std::vector<double>& r_m, double dk, double kmax, double load_radius_m) {
   require(std::isfinite(dk) && dk > 0, "dk_per_m", "wavenumber step must be positive");
   require(std::isfinite(kmax) && kmax > dk, "kmax_per_m", "highest wavenumber must exceed the step");
+  const double radius = load_radius_m;
+  require(std::isfinite(radius) && radius >= 0, "load_radius_m", "the load's radius must be >= 0");
   WavenumberGrid g;
   const int M = static_cast<int>(std::floor(kmax / dk));
   for (int m = 0; m <= M; ++m) {
-    g.k.push_back(m * dk);
-    g.w.push_back(m == 0 || m == M ? 0.5 * dk : dk);
+    const double k = m * dk;
+    g.k.push_back(k);
+    g.w.push_back((m == 0 || m == M ? 0.5 * dk : dk) * std::exp(-0.25 * k * k * radius * radius));
   }
   g.r = r_m;
   for (double r : r_m) {
     require(std::isfinite(r) && r > 0, "r_m", "receiver distances must be positive");
+    // The static part in closed form (Gradshteyn and Ryzhik 6.618.1 and 6.618.4 with alpha = a^2 / 4):
+    //   int exp(-alpha k^2) J0(k r) dk = (1/2) sqrt(pi / alpha) exp(-x) I0(x), x = r^2 / (8 alpha) = r^2 / (2 a^2),
+    //   int exp(-alpha k^2) J1(k r) dk = (1 - exp(-r^2 / (4 alpha))) / r;   both 1 / r for a = 0.
+    if (radius == 0) {
+      g.static0.push_back(1 / r), g.static1.push_back(1 / r);
+    } else {
+      const double x = r * r / (2 * radius * radius);
+      // exp(-x) I0(x), by its asymptotic series (Abramowitz and Stegun 9.7.1) where I0 would overflow.
+      const double scaled_i0 = x < 500 ? std::exp(-x) * std::cyl_bessel_i(0.0, x)
+                                       : (1 + 1 / (8 * x) + 9 / (128 * x * x)) / std::sqrt(2 * std::numbers::pi * x);
+      g.static0.push_back(std::sqrt(std::numbers::pi) / radius * scaled_i0);
+      g.static1.push_back(-std::expm1(-r * r / (radius * radius)) / r);
+    }
     std::vector<double> a(g.k.size()), b(g.k.size());
     for (std::size_t m = 0; m < g.k.size(); ++m) {
       a[m] = std::cyl_bessel_j(0.0, g.k[m] * r);
@@ -84,11 +100,12 @@ std::vector<SurfaceGreen> green_on_grid(const LayeredHalfSpace& model, const Wav
     // Euler-Maclaurin end correction at k = 0, + (dk^2 / 12) f'(0): f = (k F_zz - A_z) J0(k r) has
     // f'(0) = F_zz(0); f = (k F_rz - A_r) J1(k r) has f'(0) = -A_r r / 2 (k F_rz is even in k, J1'(0) = r/2).
     // Without it the sum errs by O(dk^2) (the integrand's odd extension has a kink at k = 0).
+    // A Gaussian load leaves both unchanged (its transform has G(0) = 1, G'(0) = 0).
     const double dk = g.k[1], r = g.r[i];
     sz += dk * dk / 12.0 * fzz0;
     sr += dk * dk / 12.0 * (-0.5 * A[1] * r);
     // z down in F; the result is given with z up.
-    out[i] = {-inv2pi * (sz + A[0] / g.r[i]), inv2pi * (sr + A[1] / g.r[i])};
+    out[i] = {-inv2pi * (sz + A[0] * g.static0[i]), inv2pi * (sr + A[1] * g.static1[i])};
   }
   return out;
 }
@@ -109,16 +126,17 @@ LayeredSettings resolve(const LayeredHalfSpace& model, double r_max, double t_en
   require(std::isfinite(s.period_s) && s.period_s > t_end, "period_s", "period must exceed the latest output time");
   require(std::isfinite(s.decay_per_period) && s.decay_per_period > 0, "decay_per_period", "must be positive");
   require(std::isfinite(s.fmax_hz) && s.fmax_hz > 0, "fmax_hz", "must be positive");
+  require(std::isfinite(s.load_radius_m) && s.load_radius_m >= 0, "load_radius_m", "must be >= 0");
   return s;
 }
 
 }  // namespace detail
 
 std::vector<SurfaceGreen> surface_green(const LayeredHalfSpace& model, const std::vector<double>& r_m,
-                                        std::complex<double> omega, double dk, double kmax) {
+                                        std::complex<double> omega, double dk, double kmax, double load_radius_m) {
   validate(model);
   require(omega.imag() <= 0 && std::isfinite(omega.real()), "omega", "Im omega must be <= 0");
-  return detail::green_on_grid(model, detail::wavenumber_grid(r_m, dk, kmax), omega);
+  return detail::green_on_grid(model, detail::wavenumber_grid(r_m, dk, kmax, load_radius_m), omega);
 }
 
 std::array<std::complex<double>, 4> surface_flexibility(const LayeredHalfSpace& model, double k,
@@ -151,7 +169,7 @@ std::vector<std::vector<std::array<double, 2>>> ricker(const LayeredHalfSpace& m
   require(std::isfinite(f0) && f0 > 0, "f0_hz", "Ricker frequency must be positive");
   require(std::isfinite(t0) && std::isfinite(F0), "t0_s/force_N", "must be finite");
   const LayeredSettings s = detail::resolve(model, farthest(r), latest(t), 5.0 * f0, settings);
-  const auto grid = detail::wavenumber_grid(r, s.dk_per_m, s.kmax_per_m);
+  const auto grid = detail::wavenumber_grid(r, s.dk_per_m, s.kmax_per_m, s.load_radius_m);
   const double T = s.period_s, eta = s.decay_per_period / T, dw = 2.0 * std::numbers::pi / T;
   const int N = static_cast<int>(std::floor(s.fmax_hz * T));
   // Ricker spectrum (exp(-i w t) transform, entire in w): F0 sqrt(pi / a) (w^2 / 2a) exp(-w^2 / 4a - i w t0),

@@ -40,12 +40,16 @@ namespace roadvib::reference::detail {
 
 /// Trapezoidal wavenumber grid k_m = m dk, m = 0..M (k_M <= kmax), with the Bessel functions at the
 /// receiver distances tabulated once for all frequencies.
+/// With a Gaussian load (load_radius_m = a > 0) the weights carry its transform exp(-k^2 a^2 / 4), and
+/// static0/static1 the closed forms of int exp(-k^2 a^2 / 4) J_n(k r) dk (1 / r for a point force).
 struct WavenumberGrid {
-  std::vector<double> k, w;                // nodes and trapezoid weights
+  std::vector<double> k, w;                // nodes and trapezoid weights (times the load's transform)
   std::vector<double> r;                   // distances, m
   std::vector<std::vector<double>> j0, j1; // [distance][node]
+  std::vector<double> static0, static1;    // [distance]: int G(k) J0(k r) dk, int G(k) J1(k r) dk
 };
-WavenumberGrid wavenumber_grid(const std::vector<double>& r_m, double dk_per_m, double kmax_per_m);
+WavenumberGrid wavenumber_grid(const std::vector<double>& r_m, double dk_per_m, double kmax_per_m,
+                               double load_radius_m = 0);
 
 /// Green's functions (uz up, ur outward, per unit downward force) at the grid's distances.
 std::vector<SurfaceGreen> green_on_grid(const LayeredHalfSpace& model, const WavenumberGrid& grid, cplx omega);

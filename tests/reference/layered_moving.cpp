@@ -64,7 +64,7 @@ std::vector<std::vector<std::array<double, 3>>> moving_load_velocity(const Layer
   if (s.dk_per_m == 0) s.dk_per_m = 2.0 * std::numbers::pi / (2.0 * Rg.back() + 1.2 * cp_max * record);
   if (s.kmax_per_m == 0) s.kmax_per_m = 6.0 * 2.0 * std::numbers::pi * c.fstop_hz / cs_min;
   s = detail::resolve(model, Rg.back(), record, c.fstop_hz, s);
-  const auto grid = detail::wavenumber_grid(Rg, s.dk_per_m, s.kmax_per_m);
+  const auto grid = detail::wavenumber_grid(Rg, s.dk_per_m, s.kmax_per_m, s.load_radius_m);
   const double T = s.period_s, eta = s.decay_per_period / T, dw = 2.0 * std::numbers::pi / T;
   const int N = static_cast<int>(std::floor(c.fstop_hz * T));
 

@@ -1,7 +1,8 @@
 // Layered-soil reference (layered.hpp) checked against the homogeneous closed form of Lamb's problem
 // (equal layers and the single half-space), Boussinesq's static limit, reciprocity (symmetric stiffness),
-// the scaling identity of uniform stiffness-proportional damping, damping limits, and numerical
-// convergence in the wavenumber step, highest wavenumber, period and band.
+// the scaling identity of uniform stiffness-proportional damping, damping limits, numerical convergence
+// in the wavenumber step, highest wavenumber, period and band, and the Gaussian load against point forces
+// summed over its area.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <limits>
 
 #include "layered_internal.hpp"
+#include "quadrature.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/reference/lamb.hpp"
 #include "roadvib/reference/layered.hpp"
@@ -165,6 +167,46 @@ TEST(LayeredDamping, UniformDampingIsAComplexFrequencyScaling) {
     EXPECT_LT(ez, 1e-6);
     EXPECT_LT(er, 1e-6);
   }
+}
+
+TEST(LayeredGaussianLoad, EqualsPointForcesSummedOverItsArea) {
+  // u_gauss(r) = int p(rho) u_point(|x_r - rho|) dA with p = exp(-rho^2 / a^2) / (pi a^2): polar quadrature
+  // (Gauss-Legendre on 0..5a, where exp(-25) ends it; trapezoid in theta, spectrally accurate for a periodic
+  // integrand) over the point-force Green's function, against the Gaussian's own wavenumber sum. The point
+  // force's sum, cut at k_max = 40 /m, errs by a few 1e-6 (the Gaussian's, cut by exp(-k^2 a^2 / 4), does
+  // not): that is the level of the check. Keeping A / r instead of the closed form errs by 3e-3 in uz.
+  const double a = 0.6, beta = 6e-4, r = 6;
+  const cplx w(2 * 3.141592653589793 * 25, -4.0);
+  const auto& gl = detail::gauss_legendre(16);
+  const int n_theta = 32;
+  std::vector<double> dist;
+  std::vector<std::array<double, 3>> nodes;  // rho, theta, weight
+  for (std::size_t q = 0; q < gl.x.size(); ++q) {
+    const double rho = 2.5 * a * (gl.x[q] + 1), wr = 2.5 * a * gl.w[q];
+    for (int j = 0; j < n_theta; ++j) {
+      const double th = 2 * 3.141592653589793 * j / n_theta;
+      nodes.push_back({rho, th, wr * (2 * 3.141592653589793 / n_theta) * rho * std::exp(-rho * rho / (a * a)) /
+                                    (3.141592653589793 * a * a)});
+      dist.push_back(std::hypot(r - rho * std::cos(th), rho * std::sin(th)));
+    }
+  }
+  const auto point = surface_green(three_layers(beta), dist, w, 0.004, 40);
+  const auto gauss = surface_green(three_layers(beta), {r}, w, 0.004, 40, a);
+  const auto centre = surface_green(three_layers(beta), {r}, w, 0.004, 40);
+  cplx uz = 0, ur = 0;
+  for (std::size_t q = 0; q < nodes.size(); ++q) {
+    const auto& [rho, th, wt] = nodes[q];
+    uz += wt * point[q].uz, ur += wt * point[q].ur * (r - rho * std::cos(th)) / dist[q];
+  }
+  const double ez = std::abs(gauss[0].uz - uz) / std::abs(uz), er = std::abs(gauss[0].ur - ur) / std::abs(ur);
+  // The spread matters (it is not the point force again): the load is 0.4 shear wavelengths wide.
+  const double spread = std::abs(centre[0].uz - uz) / std::abs(uz);
+  std::printf("Gaussian load (a = %.1f m) at r = %.0f m: uz %.2e, ur %.2e against the summed point forces; the point "
+              "force differs by %.2e\n",
+              a, r, ez, er, spread);
+  EXPECT_LT(ez, 1e-5);
+  EXPECT_LT(er, 1e-5);
+  EXPECT_GT(spread, 1e-2);
 }
 
 TEST(LayeredDamping, PeaksDecreaseWithBetaAndTheLimitIsElastic) {

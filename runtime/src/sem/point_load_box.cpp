@@ -1,11 +1,13 @@
 // Lamb's problem on the spectral-element box: grid through the layer interfaces, quarter symmetry, Ricker
-// point force on the surface centre node, receivers along +y, leapfrog stepping with a progress line.
+// point force on the surface centre node (or a Gaussian pressure around it), receivers along +y, leapfrog
+// stepping with a progress line.
 #include "roadvib/sem/point_load_box.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include "roadvib/common/error.hpp"
@@ -34,6 +36,8 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]");
   require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)");
   require(c.points_per_wavelength > 0, "--points-per-wavelength", "must be positive");
+  require(std::isfinite(c.source_radius_m) && c.source_radius_m >= 0, "--source-radius-m",
+          fmt::format("must be >= 0 (0: a point force), got {:g}", c.source_radius_m));
   require(!c.receiver_distances_m.empty(), "--receivers-m", "at least one receiver");
   for (std::size_t i = 0; i + 1 < c.layers.size(); ++i)
     require(c.layers[i].thickness_m > 0 && std::isfinite(c.layers[i].thickness_m),
@@ -58,6 +62,10 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   require(rmax <= c.extent_m, "--receivers-m",
           fmt::format("receiver at {:g} m lies outside the model (box half-width {:g} m)", rmax, c.extent_m));
   if (c.duration_s == 0) c.duration_s = c.t0_s + rmax / (0.9 * cs_min) + 2 / c.f0_hz;
+  require(5 * c.source_radius_m < c.extent_m - c.absorbing_layer_m, "--source-radius-m",
+          fmt::format("the load spread over 5 x {:g} m must lie inside the box, clear of its absorbing layer (up to "
+                      "{:g} m from the centre)",
+                      c.source_radius_m, c.extent_m - c.absorbing_layer_m));
   return c;
 }
 
@@ -132,8 +140,31 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
     require(std::abs(xs[best]) < 1e-9 * L, "--size-m", "the grid has no node at the load point (x = y = 0)");
     return best;
   };
-  const std::size_t load_dof = ElasticBox::dof(g.node(node_at(g.x_m), node_at(g.y_m), g.nzn() - 1), 2);
   const double share = c.quarter ? 0.25 : 1.0;
+  // The load: (dof, share of F) pairs; for a point force the node at the origin, for a Gaussian pressure every
+  // surface node within 5 a with its weight p(x) Wx Wy / F (Wx, Wy: the 1D GLL weights summed over the
+  // elements that share the node), whose sum over the modelled part is its share of F to within exp(-25).
+  std::vector<std::pair<std::size_t, double>> load;
+  if (c.source_radius_m == 0) {
+    load.emplace_back(ElasticBox::dof(g.node(node_at(g.x_m), node_at(g.y_m), g.nzn() - 1), 2), share);
+  } else {
+    const auto nodal_weights = [&](const std::vector<double>& edges) {
+      std::vector<double> w((edges.size() - 1) * std::size_t(c.order) + 1, 0.0);
+      for (std::size_t e = 0; e + 1 < edges.size(); ++e)
+        for (int k = 0; k <= c.order; ++k) w[e * std::size_t(c.order) + std::size_t(k)] += 0.5 * (edges[e + 1] - edges[e]) * box.gll().w[std::size_t(k)];
+      return w;
+    };
+    const auto xs = node_coordinates(g.x_m, box.gll()), ys = node_coordinates(g.y_m, box.gll());
+    const auto wx = nodal_weights(g.x_m), wy = nodal_weights(g.y_m);
+    const double a = c.source_radius_m;
+    for (std::size_t iy = 0; iy < ys.size(); ++iy)
+      for (std::size_t ix = 0; ix < xs.size(); ++ix) {
+        const double r2 = xs[ix] * xs[ix] + ys[iy] * ys[iy];
+        if (r2 > 25 * a * a) continue;
+        load.emplace_back(ElasticBox::dof(g.node(ix, iy, g.nzn() - 1), 2),
+                          wx[ix] * wy[iy] * std::exp(-r2 / (a * a)) / (std::numbers::pi * a * a));
+      }
+  }
   log << fmt::format("spectral-element box: order {}, {} elements ({} x {} x {}), {} nodes, {} DOF{}; h = {:.3g} m, box "
                      "{:g} m, {:g} m deep, absorbing layer {:g} m (elements growing to {:g} h); dt = {:.4g} s (stable {:.4g} s), {} steps\n",
                      c.order, res.n_elements, g.nex(), g.ney(), g.nez(), res.n_nodes, res.n_dofs,
@@ -149,9 +180,10 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
     snaps.emplace(box, *dir, c.snapshot_part == "surface" ? BoxSnapshots::Part::surface : BoxSnapshots::Part::volume,
                   c.snapshot_every, c.snapshot_part);
   Progress progress("lamb: stepping", c.progress);
-  std::vector<std::pair<std::size_t, double>> f{{load_dof, 0.0}};
+  std::vector<std::pair<std::size_t, double>> f = load;
   for (std::size_t s = 0; s < n_steps; ++s) {
-    f[0].second = -share * ground::ricker(stepper.t(), c.f0_hz, c.t0_s, c.force_N);  // downward (-z)
+    const double F = ground::ricker(stepper.t(), c.f0_hz, c.t0_s, c.force_N);
+    for (std::size_t i = 0; i < load.size(); ++i) f[i].second = -load[i].second * F;  // downward (-z)
     stepper.step(f);
     record_step(res.recorder, stepper);
     if (snaps) snaps->record(stepper);

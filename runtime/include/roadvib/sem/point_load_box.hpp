@@ -2,7 +2,7 @@
 // homogeneous half-space truncated to a box with absorbing faces, a downward Ricker point force at the
 // surface centre, receivers on the surface along +y; explicit leapfrog. By default only one quarter is
 // modelled (the load and the layers are symmetric about x = 0 and y = 0; symmetry planes carry u_x = 0 and
-// u_y = 0) and the force on the corner node is F/4.
+// u_y = 0) and the force on the corner node is F/4; or the force spread as a Gaussian pressure.
 #pragma once
 
 #include <ostream>
@@ -42,6 +42,10 @@ struct PointLoadBoxCase {
   double absorbing_amplitude = 0.1;  ///< the layer's round-trip amplitude (AbsorbingLayer)
   double absorbing_growth = kAutoLayerGrowth;      ///< element size at the box face / inside (graded partition)
   bool quarter = true;       ///< model one quarter (symmetry planes x = 0, y = 0)
+  /// The load's spread: 0, a point force on the node at the origin; a > 0, a Gaussian surface pressure
+  /// F exp(-r^2 / a^2) / (pi a^2) (the same total force) on every surface node within 5 a, by the surface's
+  /// GLL quadrature (a smooth source, whose error converges at the elements' own rate).
+  double source_radius_m = 0;
   bool progress = true;
   int snapshot_every = 0;              ///< VTU snapshot every N steps (0: none)
   std::string snapshot_part = "surface";  ///< surface | volume

@@ -47,6 +47,9 @@ struct LayeredSettings {
   double dk_per_m = 0;            ///< wavenumber step (0: 2 pi / L, L = 2 r_max + cp_max T)
   double kmax_per_m = 0;          ///< highest wavenumber (0: 8 x 2 pi f_max / cs_min)
   double fmax_hz = 0;             ///< highest frequency summed (0: 5 f0 for the Ricker)
+  /// The load's spread: 0, a point force; a > 0, a Gaussian surface pressure F exp(-r^2 / a^2) / (pi a^2) of the
+  /// same total force, whose Hankel transform is F exp(-k^2 a^2 / 4) (a smooth source, for convergence studies).
+  double load_radius_m = 0;
 };
 
 /// Surface displacement per unit DOWNWARD point force at distance r (m/N), complex amplitudes in the
@@ -62,9 +65,10 @@ struct SurfaceGreen {
 void validate(const LayeredHalfSpace& model);
 
 /// Green's function at the distances r_m (> 0) for one complex frequency; dk_per_m and kmax_per_m must
-/// be positive here (no defaults: they depend on the time window).
+/// be positive here (no defaults: they depend on the time window). load_radius_m as in LayeredSettings.
 std::vector<SurfaceGreen> surface_green(const LayeredHalfSpace& model, const std::vector<double>& r_m,
-                                        std::complex<double> omega, double dk_per_m, double kmax_per_m);
+                                        std::complex<double> omega, double dk_per_m, double kmax_per_m,
+                                        double load_radius_m = 0);
 
 /// Surface flexibility of the stack at one (k, omega) (m^3/N in the Hankel-transform normalisation of
 /// the header; index 0 radial, 1 vertical, z DOWN here, r outward): [F_rr F_rz; F_zr F_zz]. For tests.
