@@ -16,6 +16,8 @@ endif()
 option(ROADVIB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROADVIB_BUILD_MESHER "Build the CGAL ground mesher" ON)
 option(ROADVIB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(ROADVIB_NATIVE "Compile the spectral-element kernels for this machine's processor (-march=native; OFF for a
+binary that must run on other processors)" ON)
 # Vehicle models (cmake/RoadvibModels.cmake): every NAME.cpp of models/ and of the ROADVIB_USER_MODELS folders.
 option(ROADVIB_SHIPPED_MODELS "Generate the models of models/ (OFF: only those of ROADVIB_USER_MODELS)" ON)
 set(ROADVIB_USER_MODELS "" CACHE STRING

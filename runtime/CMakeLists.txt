@@ -29,6 +29,17 @@ roadvib_runtime_layer(roadvib_ground ground roadvib_fem)
 # Ground step on a box of spectral elements (explicit, matrix-free; no mesher needed), threads by OpenMP.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 roadvib_runtime_layer(roadvib_sem sem roadvib_fem roadvib_ground OpenMP::OpenMP_CXX)
+# The stiffness product and the leapfrog passes, vectorised for this processor (bench_sem_kernel prints the
+# effect); the rest of the project stays portable.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native ROADVIB_HAS_MARCH_NATIVE)
+if(ROADVIB_NATIVE AND ROADVIB_HAS_MARCH_NATIVE)
+  target_compile_options(roadvib_sem PRIVATE -march=native)
+  # GCC 12 warns falsely inside its own AVX-512 intrinsics (GCC bug 105593, fixed in GCC 13) where Eigen uses them.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(roadvib_sem PRIVATE -Wno-maybe-uninitialized)
+  endif()
+endif()
 # Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode.
 if(ROADVIB_BUILD_MESHER)
   roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_ground roadvib_element_kernels

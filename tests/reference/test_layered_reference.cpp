@@ -132,24 +132,27 @@ TEST(LayeredRicker, PoissonQuarterAndDisplacementMatchClosedForm) {
 }
 
 TEST(LayeredRicker, NumericalParametersConverged) {
-  // Three different damped layers; each parameter refined in turn changes the traces by less than 1e-4.
-  const auto m = three_layers(6.366e-4);
-  const auto t = times(5e-4, 0.4);
-  const auto s = resolved_settings(m, kR, kF0, t);
-  const auto base = layered_ricker_velocity(m, kR, kF0, kT0, kForce, t, s);
-  const char* names[] = {"dk / 2", "kmax x 2", "period x 1.5", "eta T 12", "fmax 6 f0"};
-  for (int v = 0; v < 5; ++v) {
-    LayeredSettings q = s;
-    if (v == 0) q.dk_per_m /= 2;
-    if (v == 1) q.kmax_per_m *= 2;
-    if (v == 2) q.period_s *= 1.5, q.dk_per_m = 0;
-    if (v == 3) q.decay_per_period = 12;
-    if (v == 4) q.fmax_hz = 6 * kF0;
-    const auto fine = layered_ricker_velocity(m, kR, kF0, kT0, kForce, t, q);
-    double e = 0;
-    for (std::size_t i = 0; i < kR.size(); ++i) e = std::max(e, worst(t, base[i], fine[i], 0.38));
-    std::printf("3 damped layers, %-12s: worst change over 4-24 m %.2e\n", names[v], e);
-    EXPECT_LT(e, 1e-4) << names[v];
+  // Three different layers, damped and elastic; each parameter refined in turn changes the traces by less
+  // than 1e-4.
+  for (const double beta : {6.366e-4, 0.0}) {
+    const auto m = three_layers(beta);
+    const auto t = times(5e-4, 0.4);
+    const auto s = resolved_settings(m, kR, kF0, t);
+    const auto base = layered_ricker_velocity(m, kR, kF0, kT0, kForce, t, s);
+    const char* names[] = {"dk / 2", "kmax x 2", "period x 1.5", "eta T 12", "fmax 6 f0"};
+    for (int v = 0; v < 5; ++v) {
+      LayeredSettings q = s;
+      if (v == 0) q.dk_per_m /= 2;
+      if (v == 1) q.kmax_per_m *= 2;
+      if (v == 2) q.period_s *= 1.5, q.dk_per_m = 0;
+      if (v == 3) q.decay_per_period = 12;
+      if (v == 4) q.fmax_hz = 6 * kF0;
+      const auto fine = layered_ricker_velocity(m, kR, kF0, kT0, kForce, t, q);
+      double e = 0;
+      for (std::size_t i = 0; i < kR.size(); ++i) e = std::max(e, worst(t, base[i], fine[i], 0.38));
+      std::printf("3 %s layers, %-12s: worst change over 4-24 m %.2e\n", beta > 0 ? "damped" : "elastic", names[v], e);
+      EXPECT_LT(e, 1e-4) << names[v] << (beta > 0 ? ", damped" : ", elastic");
+    }
   }
 }
 
