@@ -151,7 +151,8 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
     const auto nodal_weights = [&](const std::vector<double>& edges) {
       std::vector<double> w((edges.size() - 1) * std::size_t(c.order) + 1, 0.0);
       for (std::size_t e = 0; e + 1 < edges.size(); ++e)
-        for (int k = 0; k <= c.order; ++k) w[e * std::size_t(c.order) + std::size_t(k)] += 0.5 * (edges[e + 1] - edges[e]) * box.gll().w[std::size_t(k)];
+        for (int k = 0; k <= c.order; ++k)
+          w[e * std::size_t(c.order) + std::size_t(k)] += 0.5 * (edges[e + 1] - edges[e]) * box.gll().w[std::size_t(k)];
       return w;
     };
     const auto xs = node_coordinates(g.x_m, box.gll()), ys = node_coordinates(g.y_m, box.gll());
