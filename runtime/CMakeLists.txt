@@ -35,9 +35,13 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native ROADVIB_HAS_MARCH_NATIVE)
 if(ROADVIB_NATIVE AND ROADVIB_HAS_MARCH_NATIVE)
   target_compile_options(roadvib_sem PRIVATE -march=native)
-  # GCC 12 warns falsely inside its own AVX-512 intrinsics (GCC bug 105593, fixed in GCC 13) where Eigen uses them.
+  # Eigen's AVX-512 packet transpose trips GCC 12's false uninitialized warnings inside GCC's own intrinsics
+  # headers (GCC bug 105593, fixed in GCC 13), in the two files that use Eigen here: the element kernel's small
+  # matrix products and a small eigenproblem. Silenced for those two files only.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(roadvib_sem PRIVATE -Wno-maybe-uninitialized)
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/sem/elastic_box.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/src/sem/moving_load.cpp
+                                PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized;-Wno-maybe-uninitialized")
   endif()
 endif()
 # Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode.
