@@ -2,8 +2,9 @@
 // the model once it is built (before the stepper allocates): one step of ExplicitStepper (the stiffness
 // product over every element, the per-DOF passes of the leapfrog update, and with local time stepping p
 // products over the elements that touch the road's DOFs with their passes), done a few times by a stepper
-// built without its stability checks, and timed. That step's time times the number of steps is the stepping time; the stepper's own
-// setup (the power iterations of its stability checks) is counted in steps of the same work.
+// built without its stability checks, and timed. That step's time times the number of steps is the stepping
+// time; the stepper's own setup (the power iterations of its stability checks) is counted in steps of the
+// same work.
 #pragma once
 
 #include <cstddef>
@@ -28,9 +29,9 @@ struct BoxStepCost {
   std::string basis() const;
 };
 
-/// Times one step on `box` by ExplicitStepper::unchecked (its arrays are released here before the run's stepper
-/// allocates: the peak memory is not raised). fine_element: the local time stepping's fine elements (empty: none) with
-/// `substeps`; band_limited: the stepper keeps a low-passed velocity.
+/// Times one step on `box` by ExplicitStepper::unchecked (its arrays are released here, before the run's
+/// stepper allocates: the peak memory is not raised). fine_element: the local time stepping's fine elements
+/// (empty: none) with `substeps`; band_limited: the stepper keeps a low-passed velocity.
 BoxStepCost time_box_step(const ElasticBox& box, const std::vector<std::uint8_t>& fine_element = {}, int substeps = 1,
                           bool band_limited = false);
 
