@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,6 +21,7 @@
 #include <cerrno>
 
 #include "../support/files.hpp"
+#include "../support/process.hpp"
 #include "roadvib/common/output_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -42,19 +42,8 @@ Outcome interrupt_program(const char* exe, std::vector<std::string> args, int si
   fs::remove_all(scratch);
   fs::create_directories(scratch);
   const fs::path out = scratch / "out", err = scratch / "stderr.txt";
-  args.insert(args.begin(), exe);
   args.push_back("--out"), args.push_back(out.string());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 2);
-    ::dup2(fd, 1);
-    ::execv(exe, argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = roadvib::test::spawn_logged(exe, std::move(args), err);
   for (int i = 0; i < 600 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   const auto t0 = std::chrono::steady_clock::now();
@@ -63,7 +52,7 @@ Outcome interrupt_program(const char* exe, std::vector<std::string> args, int si
   ::waitpid(pid, &status, 0);
   Outcome o;
   o.seconds_after_signal = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  o.exit_code = roadvib::test::exit_code(status);
   std::ifstream in(err);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -151,16 +140,7 @@ std::vector<fs::path> staging_folders(const fs::path& root) {
 /// `validation --direct --out out` (output into `log`) in a process group of its own; returns once its ground
 /// stage is stepping (the ground stage's staging folder exists inside the run's), or after a minute.
 pid_t start_validation_in_ground_stage(const fs::path& out, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 2);
-    ::dup2(fd, 1);
-    ::execl(ROADVIB_EXE_validation, ROADVIB_EXE_validation, "--direct", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  const pid_t pid = roadvib::test::spawn_logged(ROADVIB_EXE_validation, {"--direct", "--out", out.string()}, log, true);
   const std::string staging = ".partial-" + std::to_string(pid);
   const fs::path ground = out / staging / "ground" / staging;
   for (int i = 0; i < 1200 && !fs::exists(ground); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));

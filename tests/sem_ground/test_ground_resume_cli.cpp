@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "../support/files.hpp"
+#include "../support/process.hpp"
 
 namespace fs = std::filesystem;
 using roadvib::test::slurp;
@@ -54,17 +54,7 @@ struct Exit {
 Exit run_program(std::vector<std::string> args, int sig = 0, const fs::path& watch = {}, int after_ms = 0) {
   const fs::path log = scratch() / ("log_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   fs::create_directories(scratch());
-  args.insert(args.begin(), GROUND_RESPONSE_EXE);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1), ::dup2(fd, 2);
-    ::execv(GROUND_RESPONSE_EXE, argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = roadvib::test::spawn_logged(GROUND_RESPONSE_EXE, std::move(args), log);
   if (sig != 0) {
     const auto has_checkpoint = [&] {
       std::error_code ec;
@@ -86,12 +76,11 @@ Exit run_program(std::vector<std::string> args, int sig = 0, const fs::path& wat
       ::kill(pid, sig);
       ::waitpid(pid, &status, 0);
     }
-    Exit e{WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status), slurp(log)};
-    return e;
+    return {roadvib::test::exit_code(status), slurp(log)};
   }
   int status = 0;
   ::waitpid(pid, &status, 0);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status), slurp(log)};
+  return {roadvib::test::exit_code(status), slurp(log)};
 }
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& more) {
