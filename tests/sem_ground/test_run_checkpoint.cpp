@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/input_errors.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/interrupt.hpp"
 #include "roadvib/sem/ground_run.hpp"
@@ -127,27 +128,17 @@ TEST(RunCheckpoint, ACheckpointOfAnotherRunOrADamagedOneIsRefused) {
   c.checkpoint.resume = true;
   GroundRunCase other = c;
   other.checkpoint.key = "speed_kmh = 30\nfmax_hz = 10\n";
-  try {
-    run(st, other, scratch("b"), 0);
-    ADD_FAILURE() << "another run's checkpoint was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("--resume"), std::string::npos) << m;
-    EXPECT_NE(m.find("'fmax_hz = 8' where this run has 'fmax_hz = 10'"), std::string::npos) << m;
-  }
+  const std::string another = roadvib::test::input_error([&] { run(st, other, scratch("b"), 0); }).what();
+  EXPECT_NE(another.find("--resume"), std::string::npos) << another;
+  EXPECT_NE(another.find("'fmax_hz = 8' where this run has 'fmax_hz = 10'"), std::string::npos) << another;
   // One byte changed in the middle of the state: the checksum catches it.
   {
     std::fstream f(c.checkpoint.file, std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(std::streamoff(fs::file_size(c.checkpoint.file) / 2));
     f.put('\x5a');
   }
-  try {
-    run(st, c, scratch("c"), 0);
-    ADD_FAILURE() << "a damaged checkpoint was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("--resume"), std::string::npos) << m;
-    EXPECT_NE(m.find("damaged"), std::string::npos) << m;
-  }
+  const std::string damaged = roadvib::test::input_error([&] { run(st, c, scratch("c"), 0); }).what();
+  EXPECT_NE(damaged.find("--resume"), std::string::npos) << damaged;
+  EXPECT_NE(damaged.find("damaged"), std::string::npos) << damaged;
   fs::remove_all(scratch(""));
 }
