@@ -175,10 +175,10 @@ void check_ground_case(const GroundCase& c) {
   const bool road = !c.road.empty();
   const double road_lo = road ? c.road_axis - 0.5 * c.road_width : -rmin, road_hi = road ? c.road_axis + 0.5 * c.road_width : -rmin;
   const auto least = box_memory(least_box_nodes(c, soil, std::min(-rmax, road_lo), std::max(-rmin, road_hi), layer));
-  if (avail > 0 && least.total_mb() > 0.9 * avail) {
+  if (avail > 0 && least.total_mb() > kUsableMemoryFraction * avail) {
     const auto without = box_memory(least_box_nodes(c, soil, road_lo, road_hi, layer));
     const double far = std::max(std::abs(rmax), std::abs(rmin));
-    if (without.total_mb() <= 0.9 * avail)
+    if (without.total_mb() <= kUsableMemoryFraction * avail)
       throw InputError("--receivers-m",
                        fmt::format("a receiver {:g} m from the wheel path lies beyond any model this machine can hold: "
                                    "the smallest box that reaches it needs about {:.0f} MB, more than the {:.0f} MB "
