@@ -129,9 +129,6 @@ PointLoadBoxResult run_point_load_box(const PointLoadBoxCase& in, std::ostream& 
   for (double d : c.receiver_distances_m) recs.push_back(locate_receiver(box, fmt::format("r{:g}m", d), {0.0, d, 0.0}));
   res.recorder = ground::ReceiverRecorder(std::move(recs));
   // The load on the node at the origin (a GLL node of the grid): the whole force, or its quarter.
-  std::size_t e0[3];
-  double xi0[3];
-  locate_1d(g.x_m, 0.0, e0[0], xi0[0]), locate_1d(g.y_m, 0.0, e0[1], xi0[1]);
   const auto node_at = [&](const std::vector<double>& edges) {
     const auto xs = node_coordinates(edges, box.gll());
     std::size_t best = 0;
