@@ -16,6 +16,7 @@ endif()
 option(ROADVIB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROADVIB_BUILD_MESHER "Build the CGAL ground mesher" ON)
 option(ROADVIB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(ROADVIB_MPI "Build the ground step's MPI domain decomposition where MPI (Open MPI) is found" ON)
 option(ROADVIB_NATIVE "Compile the spectral-element kernels for this machine's processor (-march=native; OFF for a
 binary that must run on other processors)" ON)
 # Vehicle models (cmake/RoadvibModels.cmake): every NAME.cpp of models/ and of the ROADVIB_USER_MODELS folders.

@@ -45,6 +45,19 @@ if(ROADVIB_NATIVE AND ROADVIB_HAS_MARCH_NATIVE)
                                 PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized;-Wno-maybe-uninitialized")
   endif()
 endif()
+# The box split over processes (MPI): the slabs' halo exchange and reductions. Optional: without MPI the
+# project builds and runs on one process (ROADVIB_HAS_MPI tells the programs which).
+set(ROADVIB_HAS_MPI OFF)
+if(ROADVIB_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    roadvib_runtime_layer(roadvib_mpi mpi roadvib_sem MPI::MPI_CXX)
+    target_compile_definitions(roadvib_mpi PUBLIC ROADVIB_HAS_MPI=1)
+    set(ROADVIB_HAS_MPI ON)
+  endif()
+endif()
+set(ROADVIB_HAS_MPI ${ROADVIB_HAS_MPI} PARENT_SCOPE)
+message(STATUS "roadvib: MPI domain decomposition: ${ROADVIB_HAS_MPI}")
 # Ground step over the mesher's GroundMesh: assembly, absorbing ring, receivers, point-load mode.
 if(ROADVIB_BUILD_MESHER)
   roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_ground roadvib_element_kernels

@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev               # JSON reports
   gnuplot-nox fonts-dejavu-core    # PNG plots (and a font for their labels)
   python3-vtk9                     # tests: the VTU/PVD snapshots read back by VTK's own readers
+  libopenmpi-dev openmpi-bin       # the ground step over MPI ranks (optional for a build: found if present)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -348,6 +348,12 @@ void ElasticBox::subtract_internal_force(const ElementSet& set, const double* u,
   with_order(*this, [&](const auto& loop) { loop.subset(set, u, has_beta_ ? v : nullptr, f); });
 }
 
+void ElasticBox::set_halo(std::shared_ptr<const Halo> halo) {
+  if (halo && (halo->layout().local_nxn() != grid_.nxn() || halo->layout().order != grid_.order))
+    throw std::invalid_argument("ElasticBox::set_halo: the slab's layout does not match the box's grid");
+  halo_ = std::move(halo);
+}
+
 ElementSet ElasticBox::element_set(const std::vector<std::uint8_t>& member) const {
   if (member.size() != grid_.n_elements()) throw std::invalid_argument("ElasticBox::element_set: one flag per element");
   ElementSet s;

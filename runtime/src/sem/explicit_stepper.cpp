@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <functional>
+#include <random>
 #include <stdexcept>
 
 #include "roadvib/common/error.hpp"
@@ -13,9 +15,63 @@ namespace roadvib::sem {
 
 namespace {
 
+/// The power iteration's start vector: fem::start_vector's, also on a slab of a box split over processes
+/// (slab_partition.hpp), where each rank draws the numbers of its own DOFs from the one sequence of the whole
+/// box (in its DOF order: rows of x, then y, then z) and leaves its ghosts zero: the estimates, and so the
+/// steps, do not depend on the number of ranks. uniform_real_distribution<double> over mt19937_64 takes one
+/// engine number per value (53 bits of mantissa from one 64-bit draw), so a rank skips the numbers of the
+/// DOFs before its own with discard().
+std::vector<double> start_vector(const ElasticBox& box, unsigned seed) {
+  const auto& fixed = box.constrained();
+  const Halo* halo = box.halo();
+  if (!halo) return fem::start_vector(box.n_dofs(), seed, &fixed);
+  const BoxGrid& g = box.grid();
+  const SlabLayout& s = halo->layout();
+  const std::size_t rows = g.nyn() * g.nzn(), nxn = g.nxn();
+  std::vector<std::uint64_t> mine(rows, 0), below, total;
+  for (std::size_t row = 0; row < rows; ++row)
+    for (std::size_t ix = s.own_lo; ix < s.own_hi; ++ix)
+      for (int c = 0; c < 3; ++c) mine[row] += !fixed[ElasticBox::dof(ix + nxn * row, c)];
+  halo->scan(mine, below, total);
+  std::vector<double> x(box.n_dofs(), 0.0);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  std::uint64_t before_row = 0, drawn = 0;  // numbers of the whole box before this row; engine position
+  for (std::size_t row = 0; row < rows; ++row) {
+    rng.discard(before_row + below[row] - drawn);
+    drawn = before_row + below[row];
+    for (std::size_t ix = s.own_lo; ix < s.own_hi; ++ix)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i = ElasticBox::dof(ix + nxn * row, c);
+        if (!fixed[i]) x[i] = uni(rng), ++drawn;
+      }
+    before_row += total[row];
+  }
+  return x;
+}
+
+/// Weights that count each DOF once over the ranks (w where this rank owns it, 0 at its ghosts), and the
+/// ranks' sum, for fem::power_iteration_largest on a slab; a whole box keeps the unweighted form when w is 1.
+struct RankSums {
+  std::vector<double> weights;
+  std::function<double(double)> sum;
+};
+RankSums rank_sums(const ElasticBox& box, const std::vector<double>* mass) {
+  RankSums r;
+  const Halo* halo = box.halo();
+  if (!halo && !mass) return r;
+  r.weights.assign(box.n_dofs(), 1.0);
+  for (std::size_t i = 0; i < r.weights.size(); ++i) {
+    if (mass) r.weights[i] = (*mass)[i / 3];
+    if (halo && !halo->owns_dof(i)) r.weights[i] = 0;
+  }
+  if (halo) r.sum = [halo](double x) { return halo->sum(x); };
+  return r;
+}
+
 /// omega_max^2 of M^-1 K: power iteration (fem/largest_eigenvalue.hpp) on the symmetric
 /// S = M^-1/2 K M^-1/2 (same spectrum) with `minus_k(z, y)` doing y -= K z, from a start vector that is zero
-/// on the constrained DOFs.
+/// on the constrained DOFs. On a slab, z's ghosts come from their owners before each product.
 template <class Product>
 double power_iteration(const ElasticBox& box, int iterations, Product&& minus_k) {
   const std::size_t n = box.n_dofs();
@@ -24,11 +80,13 @@ double power_iteration(const ElasticBox& box, int iterations, Product&& minus_k)
   std::vector<double> z(n);
   const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = S x
     for (std::size_t i = 0; i < n; ++i) z[i] = fixed[i] ? 0.0 : x[i] / std::sqrt(m[i / 3]);
+    if (box.halo()) box.halo()->update_ghosts(z.data());
     std::fill(y.begin(), y.end(), 0.0);
     minus_k(z.data(), y.data());
     for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
   };
-  return fem::power_iteration_largest(fem::start_vector(n, 12345, &fixed), iterations, product);
+  const RankSums sums = rank_sums(box, nullptr);
+  return fem::power_iteration_largest(start_vector(box, 12345), iterations, product, sums.weights, sums.sum);
 }
 
 }  // namespace
@@ -191,6 +249,13 @@ std::vector<std::uint8_t> ExplicitStepper::init_local_time_stepping(const LocalT
             "local time stepping", "the fine elements (the road) must be undamped");
     for_nodes(e, [&](std::size_t nd) { fine_node[nd] = 1; });
   }
+  if (box.halo()) {
+    // A ghost node may be fine through an element of the rank that owns it: its owner knows.
+    std::vector<double> flag(box.n_dofs(), 0.0);
+    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) flag[ElasticBox::dof(nd, 0)] = fine_node[nd];
+    box.halo()->update_ghosts(flag.data());
+    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) fine_node[nd] = flag[ElasticBox::dof(nd, 0)] != 0;
+  }
   for (std::size_t e = 0; e < g.n_elements(); ++e) {
     if (box.is_void(e)) continue;
     for_nodes(e, [&](std::size_t nd) { touch[e] = touch[e] || fine_node[nd]; });
@@ -244,6 +309,7 @@ void ExplicitStepper::fine_substeps(const double* u, std::vector<double>& r) {
       const double dn = s == 0 ? 0.5 * c * acc : 2 * lts_delta_ * d_[i] - d_prev_[i] + c * acc;
       d_prev_[i] = d_[i], d_[i] = dn;
     }
+    if (box_.halo()) box_.halo()->update_ghosts(d_.data());
     const double t_next = s == 0 ? lts_delta_ : 2 * lts_delta_ * t_cur - t_prev;
     t_prev = t_cur, t_cur = t_next;
   }
@@ -261,17 +327,19 @@ double ExplicitStepper::lts_operator_eigenvalue(int iterations) {
   const std::size_t n = box_.n_dofs();
   const auto& m = mass_;
   const auto& fixed = box_.constrained();
-  std::vector<double> r(n), weights(n);
-  for (std::size_t i = 0; i < n; ++i) weights[i] = m[i / 3];
+  std::vector<double> r(n), xg(n);
   const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = A_p x
-    for (std::size_t i = 0; i < n; ++i) uc_[i] = x[i];
+    xg = x;
+    if (box_.halo()) box_.halo()->update_ghosts(xg.data());  // a slab's ghosts from their owners
+    for (std::size_t i = 0; i < n; ++i) uc_[i] = xg[i];
     for (std::size_t i : fine_dofs_) uc_[i] = 0;
     std::fill(r.begin(), r.end(), 0.0);
     box_.subtract_internal_force(uc_.data(), nullptr, r.data());
-    fine_substeps(x.data(), r);  // r = M a = -M A_p x
+    fine_substeps(xg.data(), r);  // r = M a = -M A_p x
     for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -r[i] / m[i / 3];
   };
-  return fem::power_iteration_largest(fem::start_vector(n, 54321, &fixed), iterations, product, weights);
+  RankSums sums = rank_sums(box_, &m);
+  return fem::power_iteration_largest(start_vector(box_, 54321), iterations, product, sums.weights, sums.sum);
 }
 
 void ExplicitStepper::update(std::size_t n) {
@@ -313,6 +381,11 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
   }
   if (box_.pml()) box_.pml()->add_forces(box_, u_.data(), box_.has_damping() ? damped_velocity : nullptr, pml_, r_.data());
   update(n);
+  if (const Halo* halo = box_.halo()) {  // a slab's ghosts from their owners (slab_partition.hpp)
+    halo->update_ghosts(u_.data());
+    halo->update_ghosts(v_.data());
+    if (tau_ > 0) halo->update_ghosts(vf_.data());
+  }
   ++steps_;
   if (non_finite_) report_non_finite(f_ext);
 }
@@ -363,9 +436,11 @@ double ExplicitStepper::energy_j() const {
   box_.subtract_internal_force(u_prev_.data(), nullptr, ku.data());
   double e = 0;
   const auto& m = box_.node_mass_kg();
+  const Halo* halo = box_.halo();
   for (std::size_t i = 0; i < n; ++i)
-    if (!box_.constrained()[i]) e += 0.5 * m[i / 3] * vc[i] * vc[i] - 0.5 * u_prev_[i] * ku[i];
-  return e;
+    if (!box_.constrained()[i] && (!halo || halo->owns_dof(i)))
+      e += 0.5 * m[i / 3] * vc[i] * vc[i] - 0.5 * u_prev_[i] * ku[i];
+  return halo ? halo->sum(e) : e;
 }
 
 }  // namespace roadvib::sem

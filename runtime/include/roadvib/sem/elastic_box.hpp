@@ -18,6 +18,7 @@
 #include "roadvib/fem/material.hpp"
 #include "roadvib/sem/box_grid.hpp"
 #include "roadvib/sem/perfectly_matched_layer.hpp"
+#include "roadvib/sem/slab_partition.hpp"
 
 namespace roadvib::sem {
 
@@ -133,6 +134,12 @@ class ElasticBox {
   /// The non-void elements flagged in `member` (one flag per grid element).
   ElementSet element_set(const std::vector<std::uint8_t>& member) const;
 
+  /// Makes this box one slab of a box split over processes (slab_partition.hpp): its grid is the slab's local
+  /// grid, and the stepper and its stability estimates exchange ghost planes and sums through `halo`.
+  void set_halo(std::shared_ptr<const Halo> halo);
+  /// The exchange with the other slabs, or null for a whole box.
+  const Halo* halo() const { return halo_.get(); }
+
   /// DOF index of component c (0 x, 1 y, 2 z) of grid node n.
   static std::size_t dof(std::size_t node, int c) { return 3 * node + std::size_t(c); }
 
@@ -148,6 +155,7 @@ class ElasticBox {
   std::vector<std::uint8_t> layer_element_;
   double layer_thickness_ = 0;
   std::shared_ptr<const PerfectlyMatchedLayer> pml_;
+  std::shared_ptr<const Halo> halo_;
   std::vector<std::uint8_t> fixed_;
   bool has_beta_ = false;
 };

@@ -1,0 +1,108 @@
+// Domain decomposition of the spectral-element box into slabs along x (the road's direction, the longest
+// axis), one per process: the grid is structured, so a geometric split by element columns is the partition
+// (METIS is not needed). Each rank holds a box of its own elements plus one ghost element below them (the
+// last element of the rank below), and its ghost node planes take their values from the ranks that own them
+// after every step (Halo::update_ghosts): the forces on every owned node then come from elements the rank
+// holds, so the step needs no sum of forces across ranks and every physical term (dashpots, absorbing layer,
+// perfectly matched layer, band-limited damping, local time stepping) runs unchanged on the slab.
+//
+// Ownership (x node planes, N the order): rank r owns the planes [e_begin N, e_end N) of its elements
+// [e_begin, e_end), the last rank also the box's last plane. Its local box spans the elements
+// [e_begin - 1 (rank > 0), e_end): the ghost planes are the N planes of the ghost element below (owned by
+// rank r - 1) and the last plane e_end N (owned by rank r + 1). Interior x faces of a slab are free faces:
+// the ghost nodes' own forces are wrong there and are overwritten by the exchange.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "roadvib/sem/box_grid.hpp"
+
+namespace roadvib::sem {
+
+struct SlabLayout {
+  int rank = 0, ranks = 1;
+  int order = 4;
+  std::size_t global_nex = 0;
+  std::size_t e_begin = 0, e_end = 0;  ///< owned elements along x (global indices)
+  std::size_t local_e_begin = 0;       ///< first element of the local box (e_begin - 1 above rank 0)
+  std::size_t own_lo = 0, own_hi = 0;  ///< owned node planes along x, local indices [own_lo, own_hi)
+
+  std::size_t local_nex() const { return e_end - local_e_begin; }
+  std::size_t local_nxn() const { return local_nex() * std::size_t(order) + 1; }
+  /// Global x node plane of a local one.
+  std::size_t global_plane(std::size_t local_ix) const { return local_ix + local_e_begin * std::size_t(order); }
+  bool owns_plane(std::size_t local_ix) const { return local_ix >= own_lo && local_ix < own_hi; }
+  /// Whether a global x node plane lies in the local box, and its local index.
+  bool local_plane(std::size_t global_ix, std::size_t& local_ix) const;
+};
+
+/// Rank `rank` of `ranks` slabs of nex element columns, split as evenly as the columns allow (the first
+/// nex % ranks slabs take one column more). Throws std::invalid_argument when a rank would hold no column.
+SlabLayout slab_layout(std::size_t nex, int order, int rank, int ranks);
+
+/// The grid of a rank's local box: the global grid's x edges of its elements, its interior x faces free.
+BoxGrid slab_grid(const BoxGrid& global, const SlabLayout& s);
+
+/// The entries of a per-element array (BoxGrid::element numbering) that belong to the local box, in the local
+/// box's numbering.
+template <class T>
+std::vector<T> slab_elements(const BoxGrid& global, const SlabLayout& s, const std::vector<T>& per_element) {
+  if (per_element.size() != global.n_elements()) throw std::invalid_argument("slab_elements: one entry per element");
+  std::vector<T> out;
+  out.reserve(s.local_nex() * global.ney() * global.nez());
+  for (std::size_t ez = 0; ez < global.nez(); ++ez)
+    for (std::size_t ey = 0; ey < global.ney(); ++ey)
+      for (std::size_t ex = s.local_e_begin; ex < s.e_end; ++ex) out.push_back(per_element[global.element(ex, ey, ez)]);
+  return out;
+}
+
+/// Local element index of a global one, or false when the element is not in the local box.
+bool slab_element(const BoxGrid& global, const SlabLayout& s, std::size_t global_element, std::size_t& local_element);
+
+/// Whether an absorbing layer of thickness L inside the global box's absorbing x faces stays within the
+/// slabs that have those faces (the layer's profile is measured from a slab's own faces): the elements of
+/// rank 1 and above begin at or beyond x_min + L, the owned elements below the last rank end at or before
+/// x_max - L.
+bool absorbing_layer_fits_slabs(const BoxGrid& global, const SlabLayout& s, double L);
+
+/// The exchange between the slabs' processes: what the stepper and its stability estimates need of the
+/// other ranks. The packing of node planes is here; the transport (MPI, or none) in the subclasses.
+class Halo {
+ public:
+  Halo(SlabLayout layout, std::size_t nyn, std::size_t nzn);
+  virtual ~Halo() = default;
+  const SlabLayout& layout() const { return layout_; }
+
+  /// Overwrites the ghost node planes of v (three values per node of the local box, ElasticBox::dof order)
+  /// with the values of the ranks that own them. Collective.
+  void update_ghosts(double* v) const;
+  /// The number of values one update_ghosts call sends, over all ranks (the halo's size).
+  std::size_t values_sent_per_update() const;
+  /// Whether DOF i of the local box belongs to this rank.
+  bool owns_dof(std::size_t i) const { return layout_.owns_plane((i / 3) % nxn_); }
+
+  /// Sum and maximum over the ranks. Collective.
+  virtual double sum(double x) const = 0;
+  virtual double max(double x) const = 0;
+  /// Per entry: the sum over the ranks below this one (exclusive prefix), and over all ranks. Collective.
+  virtual void scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
+                    std::vector<std::uint64_t>& total) const = 0;
+
+ protected:
+  /// Sends to_lower to rank - 1 and to_upper to rank + 1 and receives from_lower and from_upper from them
+  /// (sizes agreed by the layout; empty where there is no neighbour).
+  virtual void exchange(const std::vector<double>& to_lower, const std::vector<double>& to_upper,
+                        std::vector<double>& from_lower, std::vector<double>& from_upper) const = 0;
+
+ private:
+  void pack(const double* v, std::size_t lo, std::size_t hi, std::vector<double>& buf) const;
+  void unpack(double* v, std::size_t lo, std::size_t hi, const std::vector<double>& buf) const;
+  SlabLayout layout_;
+  std::size_t nxn_, nyn_, nzn_;
+  mutable std::vector<double> to_lower_, to_upper_, from_lower_, from_upper_;
+};
+
+}  // namespace roadvib::sem

@@ -1,0 +1,68 @@
+// MPI transport of the slabs' halo and reductions (see mpi_halo.hpp).
+#include "roadvib/mpi/mpi_halo.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace roadvib::mpi {
+
+Session::Session(int& argc, char**& argv) {
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+Session::~Session() { MPI_Finalize(); }
+
+void abort_all(const std::string& message) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  std::fprintf(stderr, "rank %d: %s\n", rank, message.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();  // MPI_Abort does not return
+}
+
+MpiHalo::MpiHalo(MPI_Comm comm, sem::SlabLayout layout, std::size_t nyn, std::size_t nzn)
+    : Halo(layout, nyn, nzn), comm_(comm) {}
+
+void MpiHalo::exchange(const std::vector<double>& to_lower, const std::vector<double>& to_upper,
+                       std::vector<double>& from_lower, std::vector<double>& from_upper) const {
+  const int rank = layout().rank;
+  MPI_Request req[4];
+  int n = 0;
+  constexpr int kUp = 1, kDown = 2;  // tags: the direction of travel
+  if (rank > 0) {
+    MPI_Irecv(from_lower.data(), int(from_lower.size()), MPI_DOUBLE, rank - 1, kUp, comm_, &req[n++]);
+    MPI_Isend(to_lower.data(), int(to_lower.size()), MPI_DOUBLE, rank - 1, kDown, comm_, &req[n++]);
+  }
+  if (rank + 1 < layout().ranks) {
+    MPI_Irecv(from_upper.data(), int(from_upper.size()), MPI_DOUBLE, rank + 1, kDown, comm_, &req[n++]);
+    MPI_Isend(to_upper.data(), int(to_upper.size()), MPI_DOUBLE, rank + 1, kUp, comm_, &req[n++]);
+  }
+  MPI_Waitall(n, req, MPI_STATUSES_IGNORE);
+}
+
+double MpiHalo::sum(double x) const {
+  double s = 0;
+  MPI_Allreduce(&x, &s, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return s;
+}
+
+double MpiHalo::max(double x) const {
+  double s = 0;
+  MPI_Allreduce(&x, &s, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return s;
+}
+
+void MpiHalo::scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
+                   std::vector<std::uint64_t>& total) const {
+  below.assign(mine.size(), 0), total.assign(mine.size(), 0);
+  const int n = int(mine.size());
+  MPI_Exscan(mine.data(), below.data(), n, MPI_UINT64_T, MPI_SUM, comm_);
+  if (layout().rank == 0) below.assign(mine.size(), 0);  // MPI_Exscan leaves rank 0's result undefined
+  MPI_Allreduce(mine.data(), total.data(), n, MPI_UINT64_T, MPI_SUM, comm_);
+}
+
+}  // namespace roadvib::mpi
