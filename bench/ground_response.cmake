@@ -1,6 +1,12 @@
 # Ground-step benchmark: the paper's ground model at 50 Hz under the truck's loads (the stages called in process).
 if(TARGET roadvib_pipeline)
-  roadvib_add_bench(bench_ground_response SOURCES ground_response_bench.cpp LIBS roadvib_pipeline CLI11::CLI11)
+  roadvib_add_bench(bench_ground_response SOURCES ground_response_bench.cpp ground_scaling.cpp
+                    LIBS roadvib_pipeline CLI11::CLI11)
+  if(ROADVIB_HAS_MPI)  # --scaling starts ground_response under mpirun
+    target_compile_definitions(bench_ground_response PRIVATE ROADVIB_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                               ROADVIB_EXAMPLES_DIR="$<TARGET_FILE_DIR:ground_response>")
+    add_dependencies(bench_ground_response ground_response)
+  endif()
 endif()
 # The road-less moving-load case against the layered reference (errors, time, memory).
 if(TARGET roadvib_pipeline)

@@ -10,6 +10,7 @@
 //   ./build/default/bench/bench_ground_response                  # 50 Hz, local time stepping (default)
 //   ./build/default/bench/bench_ground_response --fmax-hz 25     # a quicker look
 //   ./build/default/bench/bench_ground_response --no-lts --duration-s 0.05   # the asphalt's step everywhere
+//   ./build/default/bench/bench_ground_response --scaling --duration-s 0.3    # 1 and 2 MPI ranks, 2 threads
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fmt/format.h>
@@ -19,6 +20,7 @@
 
 #include "ground_stage.hpp"
 #include "bench_stages.hpp"
+#include "ground_scaling.hpp"
 #include "vehicle_stage.hpp"
 
 int main(int argc, char** argv) {
@@ -26,12 +28,14 @@ int main(int argc, char** argv) {
   CLI::App app{"bench_ground_response: the paper's ground model at 50 Hz under the truck's loads"};
   std::string out = "/tmp/roadvib_bench_ground";
   double fmax = 50, duration = 0, speed = 30;
-  bool no_lts = false;
+  bool no_lts = false, scaling = false;
   app.add_option("--out", out, "work directory (overwritten)");
   app.add_option("--fmax-hz", fmax, "resolution target, Hz (50)");
   app.add_option("--speed-kmh", speed, "truck speed, km/h (30)");
   app.add_option("--duration-s", duration, "ground run length, s (0: ground_response's default window)");
   app.add_flag("--no-lts", no_lts, "no local time stepping: the whole model at the asphalt's explicit step");
+  app.add_flag("--scaling", scaling,
+               "1 process x 1 thread, 2 MPI ranks x 1 thread, 1 process x 2 threads (ground_response under mpirun)");
   CLI11_PARSE(app, argc, argv);
 
   const bench::BenchStages work(out);
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
   vc.vehicle.speed_kmh = speed, vc.out = (dir / "vehicle").string();
   const auto veh = stage("truck_over_bump", [&] { stages::run_vehicle_stage(vc); });
   std::printf("\n");
+  if (scaling) return bench::ground_scaling(dir, dir / "vehicle" / "contact_forces.csv", fmax, duration);
   stages::GroundCase gc;
   gc.forces = (dir / "vehicle" / "contact_forces.csv").string(), gc.fmax = fmax, gc.receivers = "0:24";
   gc.snapshot_every = 0, gc.out = (dir / "ground").string(), gc.duration = duration, gc.lts = !no_lts;

@@ -15,6 +15,9 @@ roadvib_stage_library(roadvib_stage_vehicle vehicle roadvib_vehicle roadvib_mode
 roadvib_stage_library(roadvib_stage_post post roadvib_post)
 if(TARGET roadvib_sem)
   roadvib_stage_library(roadvib_stage_ground ground roadvib_sem roadvib_green)
+  if(TARGET roadvib_mpi)  # the direct route split over MPI ranks (process_ranks.hpp)
+    target_link_libraries(roadvib_stage_ground PUBLIC roadvib_mpi)
+  endif()
   roadvib_stage_library(roadvib_pipeline pipeline roadvib_stage_vehicle roadvib_stage_ground roadvib_stage_post)
   target_link_libraries(roadvib_pipeline PRIVATE tomlplusplus::tomlplusplus)
   if(TARGET roadvib_mesher)  # the mesher's schema in the case-file reference

@@ -1,5 +1,6 @@
 // The ground stage's checkpoints: folder, run identities, removal (see the header).
 #include "ground_checkpoint.hpp"
+#include "process_ranks.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -63,7 +64,11 @@ sem::CheckpointPolicy direct_checkpoint(const GroundCase& c, const fs::path& fol
   p.key = fmt::format("format = roadvib-ground-checkpoint-1\nroadvib = {}\nforces_fnv1a = {}\n", ROADVIB_VERSION,
                       text_hash(bytes)) +
           resolved_case_toml("ground_response", "ground", ground_schema, k);
-  p.file = folder / ("ground-" + text_hash(p.key) + ".ckpt");
+  // A run split over N processes: one file per rank, of a run that only N ranks resume.
+  const int ranks = ground_ranks();
+  if (ranks > 1) p.key += fmt::format("ranks = {}\n", ranks);
+  p.file = folder / ("ground-" + text_hash(p.key) + (ranks > 1 ? fmt::format(".rank{}of{}", ground_rank(), ranks) : "") +
+                     ".ckpt");
   p.every_s = c.checkpoint_every;
   p.resume = !c.resume.empty();
   std::error_code ec;

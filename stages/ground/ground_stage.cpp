@@ -6,6 +6,7 @@
 #include "ground_checkpoint.hpp"
 #include "ground_setup.hpp"
 #include "green_route.hpp"
+#include "process_ranks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
@@ -146,6 +148,10 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
 void run_ground_stage(const GroundCase& c) {
   const std::filesystem::path checkpoints = checkpoint_folder(c);
   const GroundSetup s = prepare_ground(c);
+  require(c.method != "green" || ground_ranks() == 1, "--method",
+          fmt::format("the Green's-function route runs on one process, not on {} (mpirun -np): use --method direct, or "
+                      "start it without mpirun",
+                      ground_ranks()));
   try {
     if (c.method == "green")
       run_green_route(c, s, checkpoints);
@@ -166,7 +172,10 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   const auto& forces = s.forces;
   const auto& ms = s.model;
   const double t0 = s.t0_s, dur = s.duration_s;
-  auto model = sem::build_ground_model(ms);
+  // Over MPI (mpirun -np N): this rank's slab of the box; rank 0 writes the outputs (process_ranks.hpp).
+  const int ranks = ground_ranks();
+  const bool writer = ground_rank() == 0;
+  auto model = sem::build_ground_model(ms, ground_halo_factory());
   if (s.load_part == sem::LoadPart::total && c.springs)
     model.box.set_boundary_springs({0.5 * (s.x_lo_m + s.x_hi_m), 0.0, 0.0});
   sem::MovingLoadOptions lo;
@@ -179,8 +188,10 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   for (double d : s.distances_m) gc.receivers.push_back({receiver_name(d), {c.receiver_x, -d, model.surface_z_m(-d)}});
   loads.validate(t0, t0 + dur);  // before the output directory exists
   for (const auto& [name, p] : gc.receivers) (void)sem::locate_receiver(model.box, name, p);
-  OutputDir dir(c.out);
-  dir.keep(c.forces, "--forces");
+  std::optional<OutputDir> dir_store;
+  if (writer) dir_store.emplace(c.out);
+  OutputDir* dir = writer ? &*dir_store : nullptr;
+  if (dir) dir->keep(c.forces, "--forces");
   std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
               "shared/reference/validation-case.md unless set (not measured)\n");
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
@@ -196,9 +207,15 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   const auto report =
       report_model(c, s, model, gc.steps, static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size());
   gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
+  if (ranks > 1) {
+    require(c.snapshot_every <= 0, "--snapshot-every", fmt::format("a run over {} processes writes no snapshots: give 0", ranks));
+    gc.snapshot_every = 0;
+    std::printf("processes: %d MPI ranks, one slab of the box along x each (no surface snapshots)\n", ranks);
+  }
+  gc.progress = writer;
   gc.checkpoint = direct_checkpoint(c, checkpoints);
   std::fflush(stdout);
-  auto res = sem::run_ground(model, loads, gc, std::cout, &dir);
+  auto res = sem::run_ground(model, loads, gc, std::cout, dir);
   // receivers.csv in the force file's time, decimated to output_dt by block means (centred in each block).
   Table full = res.recorder.table();
   const auto k = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / res.dt_s))) : 1;
@@ -213,7 +230,8 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
     table.add_column(full.columns[q], col);
   }
   for (double& t : table.data[0]) t += t0;
-  write_csv(dir.file("receivers.csv"), table);
+  if (!dir) return finish_checkpoint(gc.checkpoint);  // the other ranks: rank 0 writes
+  write_csv(dir->file("receivers.csv"), table);
   nlohmann::json j;
   j["method"] = "direct";
   j["dt_s"] = res.dt_s, j["stable_dt_s"] = res.stable_dt_s;
@@ -221,13 +239,15 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   j["elements"] = res.n_elements - res.n_void, j["nodes"] = res.n_nodes, j["dofs"] = res.n_dofs, j["steps"] = res.n_steps;
   j["setup_s"] = res.setup_s, j["stepping_s"] = res.stepping_s, j["peak_memory_mb"] = res.peak_rss_mb;
   j["output_dt_s"] = double(k) * res.dt_s;
+  j["processes"] = ranks;  // MPI ranks (peak_memory_mb: rank 0's)
+  if (ranks > 1) j["halo_exchanges"] = res.halo_updates, j["halo_s"] = res.halo_s;
   if (gc.checkpoint.enabled())
     j["checkpoint"] = {{"file", gc.checkpoint.file.string()}, {"every_s", c.checkpoint_every},
                        {"resumed_at_step", res.resumed_step}, {"written", res.checkpoints}};
-  write_run_files(dir, c, s, report, j);
-  dir.commit();
+  write_run_files(*dir, c, s, report, j);
+  dir->commit();
   finish_checkpoint(gc.checkpoint);
-  std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir.final_path("receivers.csv").c_str(),
+  std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir->final_path("receivers.csv").c_str(),
               gc.snapshot_every > 0 ? "surface.pvd, " : "");
 }
 

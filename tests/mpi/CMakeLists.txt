@@ -13,3 +13,9 @@ foreach(np 2 3)
   set_tests_properties(MpiSlabs.ranks${np} PROPERTIES TIMEOUT 600 LABELS mpi PROCESSORS 2
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endforeach()
+# ground_response under mpirun against one process (byte for byte), interrupted and resumed, and a bad option.
+add_test(NAME MpiGroundResponse.TwoRanksEqualOneProcess
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ground_response_ranks.sh $<TARGET_FILE_DIR:ground_response>
+                 ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/ground_response_ranks)
+set_tests_properties(MpiGroundResponse.TwoRanksEqualOneProcess PROPERTIES TIMEOUT 600 LABELS mpi PROCESSORS 2
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ROADVIB_GREEN_CACHE=${PROJECT_BINARY_DIR}/test-green-cache")

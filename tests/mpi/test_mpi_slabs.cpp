@@ -3,9 +3,10 @@
 // stiffness-proportional damping, dashpots and boundary springs, a vertical Ricker force off the centre, and
 // (1) the sponge layer with band-limited damping, (2) the perfectly matched layer, (3) an undamped stiff road
 // strip with void air beside it under local time stepping. The stable steps and the displacements and
-// velocities of every owned node agree within 1e-12 of the largest (the ranks sum the power iteration's dot
-// products in another order, so the last bits may differ). (4) A slab stepper resumed from its own checkpoint
-// continues bit for bit.
+// velocities of every owned node are equal bit for bit: the ranks draw the power iteration's start vector
+// from the whole box's sequence, sum its inner products per node plane in the whole box's order and colour
+// the elements by the whole box's parities, so every sum is formed in the same order. (4) A slab stepper
+// resumed from its own checkpoint continues bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -70,8 +71,7 @@ struct RunSetup {
 };
 
 std::shared_ptr<const Halo> make_halo(const BoxGrid& global) {
-  const auto s = slab_layout(global.nex(), global.order, g_rank, g_size);
-  return std::make_shared<mpi::MpiHalo>(MPI_COMM_WORLD, s, global.nyn(), global.nzn());
+  return std::make_shared<mpi::MpiHalo>(MPI_COMM_WORLD, global);
 }
 
 /// The box of the inputs, whole (halo null) or this rank's slab.
@@ -116,7 +116,7 @@ void compare(const RunSetup& st, int steps) {
   ASSERT_TRUE(absorbing_layer_fits_slabs(in.grid, slab.halo()->layout(), st.layer.thickness_m));
   double dt_whole = 0, dt_slab = 0;
   ExplicitStepper a = make_stepper(whole, in, st, dt_whole), b = make_stepper(slab, in, st, dt_slab);
-  EXPECT_NEAR(dt_slab, dt_whole, 1e-13 * dt_whole);
+  EXPECT_EQ(dt_slab, dt_whole);
   EXPECT_EQ(a.substeps(), b.substeps());
   const SlabLayout& s = slab.halo()->layout();
   std::size_t gix = 0;
@@ -147,9 +147,9 @@ void compare(const RunSetup& st, int steps) {
   const auto& h = *slab.halo();
   du = h.max(du), dv = h.max(dv), umax = h.max(umax), vmax = h.max(vmax);
   ASSERT_GT(umax, 0);
-  EXPECT_LT(du, 1e-12 * umax) << "u: worst " << du << " of " << umax;
-  EXPECT_LT(dv, 1e-12 * vmax) << "v: worst " << dv << " of " << vmax;
-  // The energy is a sum over owned nodes: the whole box's, to rounding.
+  EXPECT_EQ(du, 0) << "u: worst " << du << " of " << umax;
+  EXPECT_EQ(dv, 0) << "v: worst " << dv << " of " << vmax;
+  // The energy is a sum over owned nodes (in another order): the whole box's, to rounding.
   EXPECT_NEAR(b.energy_j(), a.energy_j(), 1e-10 * a.energy_j());
   if (g_rank == 0)
     std::printf("%d ranks: dt %.6e s (whole %.6e s), substeps %d, worst u %.2e of %.2e m, v %.2e of %.2e m/s\n", g_size,

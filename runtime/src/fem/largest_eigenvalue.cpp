@@ -68,7 +68,7 @@ SpectralEstimate lanczos_largest(Eigen::VectorXd q, const LanczosProduct& produc
 }
 
 double power_iteration_largest(std::vector<double> x, int iterations, const PowerProduct& product,
-                               const std::vector<double>& w, const std::function<double(double)>& global_sum) {
+                               const std::vector<double>& w, const InnerProduct& dot) {
   const std::size_t n = x.size();
   const bool weighted = !w.empty();
   std::vector<double> y(n);
@@ -76,15 +76,20 @@ double power_iteration_largest(std::vector<double> x, int iterations, const Powe
   for (int it = 0; it < iterations; ++it) {
     throw_if_interrupted();  // long before a run's first step: SIGINT and SIGTERM are heard here too
     double nx = 0;
-    for (std::size_t i = 0; i < n; ++i) nx += weighted ? w[i] * x[i] * x[i] : x[i] * x[i];
-    if (global_sum) nx = global_sum(nx);
+    if (dot)
+      nx = dot(x, x);
+    else
+      for (std::size_t i = 0; i < n; ++i) nx += weighted ? w[i] * x[i] * x[i] : x[i] * x[i];
     nx = std::sqrt(nx);
     if (nx == 0) return 0;
     for (std::size_t i = 0; i < n; ++i) x[i] /= nx;
     product(x, y);
     double rq = 0;
-    for (std::size_t i = 0; i < n; ++i) rq += weighted ? w[i] * y[i] * x[i] : y[i] * x[i];
-    lambda = global_sum ? global_sum(rq) : rq;
+    if (dot)
+      rq = dot(y, x);
+    else
+      for (std::size_t i = 0; i < n; ++i) rq += weighted ? w[i] * y[i] * x[i] : y[i] * x[i];
+    lambda = rq;
     std::swap(x, y);
   }
   return lambda;

@@ -2,9 +2,30 @@
 #include "roadvib/mpi/mpi_halo.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace roadvib::mpi {
+
+bool launched_in_parallel() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+int world_rank() {
+  int init = 0, rank = 0;
+  MPI_Initialized(&init);
+  if (init) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+int world_size() {
+  int init = 0, size = 1;
+  MPI_Initialized(&init);
+  if (init) MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
 
 Session::Session(int& argc, char**& argv) {
   int provided = 0;
@@ -15,17 +36,33 @@ Session::Session(int& argc, char**& argv) {
 
 Session::~Session() { MPI_Finalize(); }
 
-void abort_all(const std::string& message) {
+void abort_all(const std::string& message, int code) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   std::fprintf(stderr, "rank %d: %s\n", rank, message.c_str());
   std::fflush(stderr);
-  MPI_Abort(MPI_COMM_WORLD, 1);
+  MPI_Abort(MPI_COMM_WORLD, code);
   std::abort();  // MPI_Abort does not return
 }
 
-MpiHalo::MpiHalo(MPI_Comm comm, sem::SlabLayout layout, std::size_t nyn, std::size_t nzn)
-    : Halo(layout, nyn, nzn), comm_(comm) {}
+namespace {
+sem::SlabLayout layout_of(MPI_Comm comm, const sem::BoxGrid& g) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  return sem::slab_layout(g.nex(), g.order, rank, size);
+}
+}  // namespace
+
+MpiHalo::MpiHalo(MPI_Comm comm, const sem::BoxGrid& global) : Halo(layout_of(comm, global), global), comm_(comm) {}
+
+void MpiHalo::broadcast(std::vector<double>& x, int root) const {
+  MPI_Bcast(x.data(), int(x.size()), MPI_DOUBLE, root, comm_);
+}
+
+void MpiHalo::sum_in_place(std::vector<double>& x) const {
+  MPI_Allreduce(MPI_IN_PLACE, x.data(), int(x.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
 
 void MpiHalo::exchange(const std::vector<double>& to_lower, const std::vector<double>& to_upper,
                        std::vector<double>& from_lower, std::vector<double>& from_upper) const {

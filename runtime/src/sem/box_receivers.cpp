@@ -2,13 +2,31 @@
 #include "roadvib/sem/box_receivers.hpp"
 
 #include <fmt/format.h>
+#include <stdexcept>
 
 #include "roadvib/common/error.hpp"
 
 namespace roadvib::sem {
 
 ground::Receiver locate_receiver(const ElasticBox& box, std::string name, const std::array<double, 3>& p) {
-  const BoxGrid& g = box.grid();
+  const Halo* halo = box.halo();
+  if (!halo) return locate_receiver(box.grid(), box.gll(), std::move(name), p);
+  // One process's slab: located in the whole box, kept by the rank that owns its element column, whose
+  // local box holds every node of that element; the other ranks record zero.
+  ground::Receiver r = locate_receiver(halo->global_grid(), box.gll(), std::move(name), p);
+  std::size_t ex = 0;
+  double xi = 0;
+  locate_1d(halo->global_grid().x_m, p[0], ex, xi);
+  if (!halo->owns_column(ex)) {
+    r.weights.clear();
+    return r;
+  }
+  for (auto& [node, w] : r.weights)
+    if (!halo->local_node(node, node)) throw std::logic_error("locate_receiver: a node of an owned element is not local");
+  return r;
+}
+
+ground::Receiver locate_receiver(const BoxGrid& g, const Gll& gll, std::string name, const std::array<double, 3>& p) {
   std::size_t e[3];
   double xi[3];
   const std::vector<double>* edges[3] = {&g.x_m, &g.y_m, &g.z_m};
@@ -19,8 +37,7 @@ ground::Receiver locate_receiver(const ElasticBox& box, std::string name, const 
                                    p[0], p[1], p[2], g.x_m.front(), g.x_m.back(), g.y_m.front(), g.y_m.back(),
                                    g.z_m.front()));
   ground::Receiver r{std::move(name), p, {}};
-  const auto lx = lagrange_basis(box.gll(), xi[0]), ly = lagrange_basis(box.gll(), xi[1]),
-             lz = lagrange_basis(box.gll(), xi[2]);
+  const auto lx = lagrange_basis(gll, xi[0]), ly = lagrange_basis(gll, xi[1]), lz = lagrange_basis(gll, xi[2]);
   const auto n = std::size_t(g.order);
   for (std::size_t c = 0; c <= n; ++c)
     for (std::size_t b = 0; b <= n; ++b)

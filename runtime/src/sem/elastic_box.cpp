@@ -90,7 +90,7 @@ struct ForceLoop {
 
   /// All elements, in 8 colours (parity of the element indices): no two elements of a colour share a node.
   void all(const double* u, const double* v, double* f, bool damped_only) const {
-    const long nex = long(g.nex()), ney = long(g.ney()), nez = long(g.nez());
+    const long nex = long(g.nex()), ney = long(g.ney()), nez = long(g.nez()), off = long(box.colour_x_offset());
     for (int colour = 0; colour < 8; ++colour) {
       const long cx = colour & 1, cy = (colour >> 1) & 1, cz = (colour >> 2) & 1;
       const long my = (ney - cy + 1) / 2, mz = (nez - cz + 1) / 2;
@@ -98,7 +98,7 @@ struct ForceLoop {
       for (long iz = 0; iz < mz; ++iz)
         for (long iy = 0; iy < my; ++iy) {
           const long ez = cz + 2 * iz, ey = cy + 2 * iy;
-          for (long ex = cx; ex < nex; ex += 2) element(std::size_t(ex), std::size_t(ey), std::size_t(ez), u, v, f, damped_only);
+          for (long ex = (cx + off) & 1; ex < nex; ex += 2) element(std::size_t(ex), std::size_t(ey), std::size_t(ez), u, v, f, damped_only);
         }
     }
   }
@@ -351,7 +351,9 @@ void ElasticBox::subtract_internal_force(const ElementSet& set, const double* u,
 void ElasticBox::set_halo(std::shared_ptr<const Halo> halo) {
   if (halo && (halo->layout().local_nxn() != grid_.nxn() || halo->layout().order != grid_.order))
     throw std::invalid_argument("ElasticBox::set_halo: the slab's layout does not match the box's grid");
+  if (pml_) throw std::logic_error("ElasticBox::set_halo: before the perfectly matched layer (it takes the colours)");
   halo_ = std::move(halo);
+  colour_x_offset_ = halo_ ? halo_->layout().local_e_begin & 1 : 0;
 }
 
 ElementSet ElasticBox::element_set(const std::vector<std::uint8_t>& member) const {
@@ -361,7 +363,8 @@ ElementSet ElasticBox::element_set(const std::vector<std::uint8_t>& member) cons
     for (std::size_t ey = 0; ey < grid_.ney(); ++ey)
       for (std::size_t ex = 0; ex < grid_.nex(); ++ex) {
         const std::size_t e = grid_.element(ex, ey, ez);
-        if (member[e] && !is_void(e)) s.by_colour[(ex & 1) | ((ey & 1) << 1) | ((ez & 1) << 2)].push_back(std::uint32_t(e));
+        if (member[e] && !is_void(e))
+          s.by_colour[((ex + colour_x_offset()) & 1) | ((ey & 1) << 1) | ((ez & 1) << 2)].push_back(std::uint32_t(e));
       }
   return s;
 }

@@ -50,23 +50,31 @@ std::vector<double> start_vector(const ElasticBox& box, unsigned seed) {
   return x;
 }
 
-/// Weights that count each DOF once over the ranks (w where this rank owns it, 0 at its ghosts), and the
-/// ranks' sum, for fem::power_iteration_largest on a slab; a whole box keeps the unweighted form when w is 1.
-struct RankSums {
-  std::vector<double> weights;
-  std::function<double(double)> sum;
-};
-RankSums rank_sums(const ElasticBox& box, const std::vector<double>* mass) {
-  RankSums r;
-  const Halo* halo = box.halo();
-  if (!halo && !mass) return r;
-  r.weights.assign(box.n_dofs(), 1.0);
-  for (std::size_t i = 0; i < r.weights.size(); ++i) {
-    if (mass) r.weights[i] = (*mass)[i / 3];
-    if (halo && !halo->owns_dof(i)) r.weights[i] = 0;
-  }
-  if (halo) r.sum = [halo](double x) { return halo->sum(x); };
-  return r;
+/// The power iterations' inner product sum_i w_i x_i y_i (w = 1 without mass, else the node's mass), summed
+/// per x node plane of the whole box in DOF order and then over the planes in order: the same sums in the
+/// same order whether the box is whole or split into slabs over processes (each rank sums its owned planes;
+/// the ranks' plane sums meet by a sum in which every plane has one nonzero term), so the estimates, and the
+/// steps, are equal bit for bit.
+fem::InnerProduct plane_ordered_dot(const ElasticBox& box, const std::vector<double>* mass) {
+  return [&box, mass](const std::vector<double>& x, const std::vector<double>& y) {
+    const Halo* halo = box.halo();
+    const BoxGrid& g = box.grid();
+    const std::size_t nxn = g.nxn(), rows = g.nyn() * g.nzn();
+    const std::size_t lo = halo ? halo->layout().own_lo : 0, hi = halo ? halo->layout().own_hi : nxn;
+    const std::size_t first = halo ? halo->layout().global_plane(0) : 0;
+    std::vector<double> plane(halo ? halo->global_grid().nxn() : nxn, 0.0);
+    for (std::size_t row = 0; row < rows; ++row)
+      for (std::size_t ix = lo; ix < hi; ++ix) {
+        const std::size_t node = ix + nxn * row;
+        const double w = mass ? (*mass)[node] : 1.0;
+        double& p = plane[first + ix];
+        for (std::size_t c = 0; c < 3; ++c) p += w * x[3 * node + c] * y[3 * node + c];
+      }
+    if (halo) halo->sum_in_place(plane);
+    double sum = 0;
+    for (double p : plane) sum += p;
+    return sum;
+  };
 }
 
 /// omega_max^2 of M^-1 K: power iteration (fem/largest_eigenvalue.hpp) on the symmetric
@@ -85,8 +93,7 @@ double power_iteration(const ElasticBox& box, int iterations, Product&& minus_k)
     minus_k(z.data(), y.data());
     for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
   };
-  const RankSums sums = rank_sums(box, nullptr);
-  return fem::power_iteration_largest(start_vector(box, 12345), iterations, product, sums.weights, sums.sum);
+  return fem::power_iteration_largest(start_vector(box, 12345), iterations, product, {}, plane_ordered_dot(box, nullptr));
 }
 
 }  // namespace
@@ -338,8 +345,7 @@ double ExplicitStepper::lts_operator_eigenvalue(int iterations) {
     fine_substeps(xg.data(), r);  // r = M a = -M A_p x
     for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -r[i] / m[i / 3];
   };
-  RankSums sums = rank_sums(box_, &m);
-  return fem::power_iteration_largest(start_vector(box_, 54321), iterations, product, sums.weights, sums.sum);
+  return fem::power_iteration_largest(start_vector(box_, 54321), iterations, product, {}, plane_ordered_dot(box_, &m));
 }
 
 void ExplicitStepper::update(std::size_t n) {

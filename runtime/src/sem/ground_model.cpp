@@ -14,7 +14,7 @@ double GroundModel::surface_z_m(double y) const {
   return (road_top_z_m > 0 && y >= road_y_min_m - 1e-9 && y <= road_y_max_m + 1e-9) ? road_top_z_m : 0.0;
 }
 
-GroundModel build_ground_model(const GroundModelSpec& s) {
+GroundModel build_ground_model(const GroundModelSpec& s, const HaloFactory& make_halo) {
   require(!s.soil.empty(), "soil", "at least the half-space");
   require(s.order >= 1 && s.order <= 8, "order", "must be 1..8");
   require(s.fmax_hz > 0 && s.points_per_wavelength > 0, "fmax_hz", "f_max and points per wavelength must be positive");
@@ -88,9 +88,17 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
     }
   }
   g.z_m = z;
+  // This process's slab of the box when it is split over processes (slab_partition.hpp).
+  std::shared_ptr<const Halo> halo = make_halo ? make_halo(g) : nullptr;
+  if (halo)
+    require(absorbing_layer_fits_slabs(g, halo->layout(), al), "mpirun -np",
+            fmt::format("{} ranks cut the box (x {:g}..{:g} m) into slabs thinner than its absorbing layer ({:g} m) at "
+                        "the ends: use fewer ranks",
+                        halo->layout().ranks, s.x_min_m, s.x_max_m, al));
+  const BoxGrid local = halo ? slab_grid(g, halo->layout()) : g;
   // The model and the stepper's state, before the model is allocated (box_memory.hpp).
   // Named by the option that set the element size: --size-m where the user gave it.
-  require_memory(estimate_box_memory(g.n_nodes(), 0, 0, false, false), s.size_m > 0 ? "--size-m" : "--fmax-hz",
+  require_memory(estimate_box_memory(local.n_nodes(), 0, 0, false, false), s.size_m > 0 ? "--size-m" : "--fmax-hz",
                  "a lower --fmax-hz, fewer --points-per-wavelength, a larger --size-m or smaller margins");
   // The x, y faces and the bottom absorb (default faces).
 
@@ -143,7 +151,15 @@ GroundModel build_ground_model(const GroundModelSpec& s) {
       }
     }
   }
-  GroundModel gm{ElasticBox(g, regions, region, layered), road_t, ry0, ry1, std::move(road_element)};
+  if (halo) {  // the slab's share of the element data
+    std::vector<ElasticBox::LayeredElement> mine;
+    for (auto& l : layered)
+      if (std::size_t e = 0; slab_element(g, halo->layout(), l.element, e)) mine.push_back({e, std::move(l.level_region)});
+    region = slab_elements(g, halo->layout(), region), road_element = slab_elements(g, halo->layout(), road_element);
+    layered = std::move(mine);
+  }
+  GroundModel gm{ElasticBox(local, regions, region, layered), road_t, ry0, ry1, std::move(road_element)};
+  gm.box.set_halo(halo);
   if (al > 0)
     gm.box.add_absorbing_layer({al, s.absorbing_amplitude, 2, s.absorbing_kind,
                                 s.pml_alpha_per_s > 0 ? s.pml_alpha_per_s : kPmlAlphaPerFmax * s.fmax_hz, s.pml_kappa_max});

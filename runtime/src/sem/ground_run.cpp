@@ -142,6 +142,26 @@ LoopState read_checkpoint(const CheckpointPolicy& cp, std::size_t n_steps, doubl
   return ls;
 }
 
+/// The whole box's nodal forces as the slab's: each on the slab's copy of its node, none where the node is
+/// not in the slab (a ghost copy's force is harmless: the ghost's state comes from its owner).
+void to_slab(const Halo& halo, std::vector<std::pair<std::size_t, double>>& f) {
+  std::size_t k = 0;
+  for (const auto& [dof, F] : f)
+    if (std::size_t node = 0; halo.local_node(dof / 3, node)) f[k++] = {3 * node + dof % 3, F};
+  f.resize(k);
+}
+
+/// "slab R of N: element columns a..b of n (x a..b m), K nodes; halo: H values per exchange" and the ranks' range.
+std::string slab_report(const Halo& halo, const ElasticBox& box) {
+  const SlabLayout& s = halo.layout();
+  const BoxGrid& w = halo.global_grid();
+  const double nodes = double(box.grid().n_nodes());
+  return fmt::format("slab {} of {}: element columns {}..{} of {} (x {:.2f}..{:.2f} m), {} nodes with its ghosts (largest "
+                     "slab {}); the halo sends {} values per exchange over all ranks\n",
+                     s.rank + 1, s.ranks, s.e_begin, s.e_end - 1, w.nex(), w.x_m[s.e_begin], w.x_m[s.e_end],
+                     box.grid().n_nodes(), std::size_t(halo.max(nodes)), halo.values_sent_per_update());
+}
+
 }  // namespace
 
 void remove_checkpoint(const CheckpointPolicy& policy) {
@@ -160,8 +180,17 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
   GroundRunResult res;
   const ElasticBox& box = model.box;
   const BoxGrid& g = box.grid();
-  res.n_elements = g.n_elements(), res.n_nodes = g.n_nodes(), res.n_dofs = box.n_dofs();
-  for (std::size_t e = 0; e < g.n_elements(); ++e) res.n_void += box.is_void(e), res.n_layered += box.is_layered(e);
+  // One process's slab of a box split over processes (slab_partition.hpp): the counts are the whole box's,
+  // the loads (the whole box's DOFs) go to the slab's copies of their nodes, each receiver is recorded by
+  // the rank that owns it and summed over the ranks at the end.
+  const Halo* halo = box.halo();
+  const BoxGrid& whole = halo ? halo->global_grid() : g;
+  res.n_elements = whole.n_elements(), res.n_nodes = whole.n_nodes(), res.n_dofs = 3 * whole.n_nodes();
+  for (std::size_t e = 0; e < g.n_elements(); ++e)
+    if (!halo || halo->layout().owns_plane((e % g.nex()) * std::size_t(g.order)))  // an owned element column
+      res.n_void += box.is_void(e), res.n_layered += box.is_layered(e);
+  if (halo)
+    res.n_void = std::size_t(halo->sum(double(res.n_void))), res.n_layered = std::size_t(halo->sum(double(res.n_layered)));
   const GroundSteps st =
       c.steps.dt_s > 0 ? c.steps : plan_ground_steps(model, c.dt_s, c.local_time_stepping, c.damping_cutoff_hz);
   const double dt = st.dt_s;
@@ -179,13 +208,16 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
   res.n_steps = n_steps;
   log << fmt::format("ground model: order {}, {} elements ({} x {} x {}; {} void, {} with road layers inside), {} nodes, "
                      "{} DOF; dt = {:.4g} s (stable {:.4g} s), {} steps over {:.3f} s{}\n",
-                     g.order, res.n_elements - res.n_void, g.nex(), g.ney(), g.nez(), res.n_void, res.n_layered, res.n_nodes,
+                     g.order, res.n_elements - res.n_void, whole.nex(), whole.ney(), whole.nez(), res.n_void, res.n_layered,
+                     res.n_nodes,
                      res.n_dofs, dt, stepper.stable_dt(), n_steps, c.duration_s,
                      stepper.substeps() > 1 || !st.fine_element.empty()
                          ? fmt::format("; local time stepping: the road's elements take {} substeps (LTS stability ratio {:.2f})",
                                        stepper.substeps(), stepper.lts_stability_ratio())
                          : std::string());
+  if (halo) log << slab_report(*halo, box);
   std::optional<BoxSnapshots> snaps;
+  require(!halo || c.snapshot_every == 0, "snapshot_every", "a run split over processes writes no snapshots (give 0)");
   if (dir && c.snapshot_every > 0) snaps.emplace(box, *dir, BoxSnapshots::Part::surface, c.snapshot_every, "surface");
   require(c.record_block >= 1, "record_block", "must be at least 1");
   const auto block = std::size_t(c.record_block);
@@ -231,6 +263,7 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
       if (cp.enabled()) checkpoint(s, true);
       throw;
     }
+    if (halo) to_slab(*halo, f);
     if (c.ramp_s > 0 && t < c.ramp_s) {
       const double w = 0.5 * (1 - std::cos(std::numbers::pi * t / c.ramp_s));  // raised cosine switch-on
       for (auto& p : f) p.second *= w;
@@ -250,24 +283,57 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
       }
     }
     if (snaps) snaps->record(stepper);
-    if (cp.enabled() && cp.every_s > 0 &&
-        std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= cp.every_s)
-      checkpoint(s + 1, true);
+    bool due = cp.enabled() && cp.every_s > 0 &&
+               std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= cp.every_s;
+    if (halo && cp.enabled() && cp.every_s > 0) due = halo->max(due ? 1.0 : 0.0) > 0;  // all ranks at one step
+    if (due) checkpoint(s + 1, true);
+    if (halo) {
+      // Split over processes, the ranks stop together: at the first step after which any of them has seen
+      // a signal (each writes its checkpoint of that step).
+      if (const int sig = int(halo->max(double(interrupt_signal()))); sig != 0) {
+        if (cp.enabled()) checkpoint(s + 1, true);
+        halo->max(0.0);  // every rank's checkpoint is written before any of them stops
+        throw Interrupted(sig);
+      }
+    }
     try {
       progress.update(double(s + 1) / double(n_steps));
     } catch (const Interrupted&) {
       // The state after this whole step: a resumed run continues with the next one.
+      if (halo) continue;  // the ranks' common check above stops them at the next step
       if (cp.enabled()) checkpoint(s + 1, true);
       throw;
     }
   }
   progress.finish();
+  if (halo) {  // each receiver's records from the rank that owns it (the others recorded zeros)
+    const auto& located = res.recorder.receivers();
+    const std::size_t nt = res.recorder.t_s().size(), nc = ground::kReceiverComponents;
+    std::vector<std::vector<double>> data = res.recorder.data();
+    std::vector<double> series(nc * nt);
+    for (std::size_t r = 0; r < located.size(); ++r) {
+      std::size_t ex = 0;
+      double xi = 0;
+      locate_1d(whole.x_m, located[r].position_m[0], ex, xi);
+      for (std::size_t k = 0; k < nc; ++k) std::copy(data[nc * r + k].begin(), data[nc * r + k].end(), series.begin() + long(k * nt));
+      halo->broadcast(series, halo->column_owner(ex));
+      for (std::size_t k = 0; k < nc; ++k)
+        data[nc * r + k].assign(series.begin() + long(k * nt), series.begin() + long((k + 1) * nt));
+    }
+    res.recorder.restore(res.recorder.t_s(), std::move(data));
+  }
   if (cp.enabled()) checkpoint(n_steps, false);
   if (snaps) snaps->finish();
   res.stepping_s = stepping.seconds();
   res.peak_rss_mb = roadvib::peak_rss_mb();
   log << fmt::format("setup {:.2f} s, stepping {:.2f} s ({:.3g} ms per step), peak memory {:.0f} MB\n", res.setup_s,
                      res.stepping_s, 1e3 * res.stepping_s / double(n_steps), res.peak_rss_mb);
+  if (halo) {
+    // The halo's share of the run: the slowest rank's exchanges (their waiting included).
+    res.halo_updates = halo->updates(), res.halo_s = halo->max(halo->update_seconds());
+    log << fmt::format("halo: {} exchanges of the ghost planes, {:.2f} s on the slowest rank ({:.3g} ms each)\n",
+                       res.halo_updates, res.halo_s, 1e3 * res.halo_s / double(std::max<std::size_t>(1, res.halo_updates)));
+  }
   return res;
 }
 

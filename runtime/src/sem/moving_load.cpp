@@ -64,10 +64,16 @@ std::vector<std::pair<std::size_t, std::vector<double>>> axis_integrals(const st
 
 }  // namespace
 
-/// add_patch_forces with a given Gauss-Legendre rule (exact to degree >= N).
-void add_patch_forces(const ElasticBox& box, const std::vector<double>& gl_x, const std::vector<double>& gl_w,
+/// add_patch_forces on a grid with a given Gauss-Legendre rule (exact to degree >= N).
+void add_patch_forces(const BoxGrid& g, const Gll& gll, const std::vector<double>& gl_x, const std::vector<double>& gl_w,
                       double x0, double x1, double y0, double y1, double F,
                       std::vector<std::pair<std::size_t, double>>& out);
+
+namespace {
+/// The grid loads are placed on: the whole box's, also for one process's slab of it (whose run maps the
+/// whole box's DOFs to its own).
+const BoxGrid& load_grid(const ElasticBox& box) { return box.halo() ? box.halo()->global_grid() : box.grid(); }
+}  // namespace
 
 LoadPart parse_load_part(const std::string& s) {
   if (s == "total") return LoadPart::total;
@@ -81,9 +87,9 @@ MovingTyreLoads::MovingTyreLoads(const ElasticBox& box, const AxleForces& forces
     : MovingTyreLoads(box, wheels_from_axles(forces, options.track_width_m), options) {}
 
 MovingTyreLoads::MovingTyreLoads(const ElasticBox& box, WheelForces forces, MovingLoadOptions options)
-    : box_(box), forces_(std::move(forces)), opt_(options) {
+    : grid_(load_grid(box)), gll_(box.gll()), forces_(std::move(forces)), opt_(options) {
   const MovingLoadOptions& o = opt_;
-  const BoxGrid& g = box_.grid();
+  const BoxGrid& g = grid_;
   const std::string& src = forces_.source;
   require(forces_.n_wheels() > 0, "--forces", fmt::format("{}: no wheel", src));
   require(forces_.t_s.size() >= 2, "--forces", fmt::format("{}: needs at least two samples", src));
@@ -150,7 +156,7 @@ std::pair<std::size_t, double> MovingTyreLoads::bracket(double t) const {
 }
 
 void MovingTyreLoads::check_x(std::size_t j, double x_box, double t) const {
-  const BoxGrid& g = box_.grid();
+  const BoxGrid& g = grid_;
   const double x0 = x_box - 0.5 * opt_.patch_length_m, x1 = x_box + 0.5 * opt_.patch_length_m;
   const double tol = 1e-9 * (g.x_m.back() - g.x_m.front());
   if (x0 >= g.x_m.front() - tol && x1 <= g.x_m.back() + tol) return;
@@ -167,7 +173,7 @@ void MovingTyreLoads::check_x(std::size_t j, double x_box, double t) const {
 
 void MovingTyreLoads::check_y(std::size_t j, double y_box, double t) const {
   const MovingLoadOptions& o = opt_;
-  const BoxGrid& g = box_.grid();
+  const BoxGrid& g = grid_;
   const double bx0 = g.x_m.front(), bx1 = g.x_m.back(), by0 = g.y_m.front(), by1 = g.y_m.back();
   const bool road_given = std::isfinite(o.y_road_min_m) || std::isfinite(o.y_road_max_m);
   const double tol = 1e-9 * std::max(by1 - by0, bx1 - bx0);
@@ -238,11 +244,10 @@ void MovingTyreLoads::nodal_forces(double t, std::vector<std::pair<std::size_t, 
   }
 }
 
-void add_patch_forces(const ElasticBox& box, const std::vector<double>& gl_x, const std::vector<double>& gl_w,
+void add_patch_forces(const BoxGrid& g, const Gll& gll, const std::vector<double>& gl_x, const std::vector<double>& gl_w,
                       double x0, double x1, double y0, double y1, double F,
                       std::vector<std::pair<std::size_t, double>>& out) {
   if (!(x1 > x0 && y1 > y0)) throw std::invalid_argument("add_patch_forces: empty rectangle");
-  const BoxGrid& g = box.grid();
   const auto n = std::size_t(g.order);
   const std::size_t iz = g.nzn() - 1;
   const double tol = 1e-9 * std::max(g.x_m.back() - g.x_m.front(), g.y_m.back() - g.y_m.front());
@@ -252,8 +257,8 @@ void add_patch_forces(const ElasticBox& box, const std::vector<double>& gl_x, co
                                                   x0, x1, y0, y1, g.x_m.front(), g.x_m.back(), g.y_m.front(),
                                                   g.y_m.back()));
   const double p = F / ((x1 - x0) * (y1 - y0));  // uniform pressure, Pa
-  const auto ix = axis_integrals(g.x_m, box.gll(), gl_x, gl_w, x0, x1);
-  const auto iy = axis_integrals(g.y_m, box.gll(), gl_x, gl_w, y0, y1);
+  const auto ix = axis_integrals(g.x_m, gll, gl_x, gl_w, x0, x1);
+  const auto iy = axis_integrals(g.y_m, gll, gl_x, gl_w, y0, y1);
   for (const auto& [ey, Iy] : iy)
     for (const auto& [ex, Ix] : ix)
       for (std::size_t b = 0; b <= n; ++b)
@@ -264,14 +269,14 @@ void add_patch_forces(const ElasticBox& box, const std::vector<double>& gl_x, co
 
 void MovingTyreLoads::add_patch(double x0, double x1, double y0, double y1, double F,
                                 std::vector<std::pair<std::size_t, double>>& out) const {
-  add_patch_forces(box_, gl_x_, gl_w_, x0, x1, y0, y1, F, out);
+  add_patch_forces(grid_, gll_, gl_x_, gl_w_, x0, x1, y0, y1, F, out);
 }
 
 void add_patch_forces(const ElasticBox& box, double x0, double x1, double y0, double y1, double F,
                       std::vector<std::pair<std::size_t, double>>& out) {
   std::vector<double> gx, gw;
   gauss_legendre((box.grid().order + 2) / 2, gx, gw);
-  add_patch_forces(box, gx, gw, x0, x1, y0, y1, F, out);
+  add_patch_forces(load_grid(box), box.gll(), gx, gw, x0, x1, y0, y1, F, out);
 }
 
 }  // namespace roadvib::sem

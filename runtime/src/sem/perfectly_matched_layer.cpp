@@ -180,7 +180,8 @@ PerfectlyMatchedLayer::PerfectlyMatchedLayer(const ElasticBox& box, const PmlSet
         }
         if (el.axes == 0) continue;
         element_in_layer_[e] = 1;
-        by_colour_[(ex & 1) | ((ey & 1) << 1) | ((ez & 1) << 2)].push_back(std::uint32_t(elements_.size()));
+        by_colour_[((ex + box.colour_x_offset()) & 1) | ((ey & 1) << 1) | ((ez & 1) << 2)].push_back(
+            std::uint32_t(elements_.size()));
         elements_.push_back(el);
         offset += P * P * P * point_values(el.axes);
       }

@@ -2,6 +2,7 @@
 #include "roadvib/sem/slab_partition.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace roadvib::sem {
 
@@ -53,8 +54,25 @@ bool absorbing_layer_fits_slabs(const BoxGrid& global, const SlabLayout& s, doub
   return lo_ok && hi_ok;
 }
 
-Halo::Halo(SlabLayout layout, std::size_t nyn, std::size_t nzn)
-    : layout_(layout), nxn_(layout.local_nxn()), nyn_(nyn), nzn_(nzn) {}
+Halo::Halo(SlabLayout layout, BoxGrid global)
+    : layout_(layout), global_(std::move(global)), nxn_(layout.local_nxn()), nyn_(global_.nyn()), nzn_(global_.nzn()) {
+  if (global_.nex() != layout_.global_nex || global_.order != layout_.order)
+    throw std::invalid_argument("Halo: the layout is not of this grid");
+}
+
+int Halo::column_owner(std::size_t ex) const {
+  for (int r = 0; r < layout_.ranks; ++r)
+    if (ex < slab_layout(layout_.global_nex, layout_.order, r, layout_.ranks).e_end) return r;
+  throw std::out_of_range("Halo::column_owner: no such element column");
+}
+
+bool Halo::local_node(std::size_t global_node, std::size_t& local) const {
+  const std::size_t gx = global_node % global_.nxn(), rest = global_node / global_.nxn();
+  std::size_t lx = 0;
+  if (!layout_.local_plane(gx, lx)) return false;
+  local = lx + nxn_ * rest;
+  return true;
+}
 
 void Halo::pack(const double* v, std::size_t lo, std::size_t hi, std::vector<double>& buf) const {
   buf.resize((hi - lo) * nyn_ * nzn_ * 3);
@@ -77,6 +95,7 @@ void Halo::unpack(double* v, std::size_t lo, std::size_t hi, const std::vector<d
 void Halo::update_ghosts(double* v) const {
   const SlabLayout& s = layout_;
   if (s.ranks == 1) return;
+  const auto start = std::chrono::steady_clock::now();
   const std::size_t n = std::size_t(s.order);
   const bool lower = s.rank > 0, upper = s.rank + 1 < s.ranks;
   // To rank - 1: its upper ghost plane, our first owned one. To rank + 1: its ghost element's N planes, our
@@ -89,6 +108,8 @@ void Halo::update_ghosts(double* v) const {
   exchange(to_lower_, to_upper_, from_lower_, from_upper_);
   if (lower) unpack(v, 0, s.own_lo, from_lower_);
   if (upper) unpack(v, s.own_hi, nxn_, from_upper_);
+  ++updates_;
+  update_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::size_t Halo::values_sent_per_update() const {

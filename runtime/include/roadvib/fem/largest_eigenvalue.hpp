@@ -58,11 +58,11 @@ using PowerProduct = std::function<void(const std::vector<double>& x, std::vecto
 
 /// `iterations` steps of the power iteration from x for an operator A self-adjoint in <x, y>_W =
 /// sum_i w_i x_i y_i (weights empty: w_i = 1), x normalised in that inner product before each product;
-/// returns the last Rayleigh quotient <A x, x>_W (0 if x vanishes). With global_sum, the vectors are one
-/// process's part of distributed ones: the weights count each entry once over the processes (zero where
-/// another process owns it) and global_sum adds the processes' partial sums.
+/// returns the last Rayleigh quotient <A x, x>_W (0 if x vanishes). With `dot`, that inner product is
+/// dot(x, y) instead (the weights unused): the box's, summed in an order that does not depend on how its
+/// vectors are split over processes.
+using InnerProduct = std::function<double(const std::vector<double>& x, const std::vector<double>& y)>;
 double power_iteration_largest(std::vector<double> x, int iterations, const PowerProduct& product,
-                               const std::vector<double>& weights = {},
-                               const std::function<double(double)>& global_sum = nullptr);
+                               const std::vector<double>& weights = {}, const InnerProduct& dot = nullptr);
 
 }  // namespace roadvib::fem

@@ -26,14 +26,25 @@ class Session {
   int rank_ = 0, size_ = 1;
 };
 
-/// Prints "rank R: message" to stderr and stops every rank (MPI_Abort with code 1): a rank's failure ends
+/// Whether a parallel launcher (mpirun or mpiexec of Open MPI, or a PMI launcher such as srun) started this
+/// process: the programs initialise MPI only then, so that a plain start pays nothing for it.
+bool launched_in_parallel();
+
+/// Rank and size of MPI_COMM_WORLD; 0 and 1 where MPI is not initialised.
+int world_rank();
+int world_size();
+
+/// Prints "rank R: message" to stderr and stops every rank (MPI_Abort with `code`): a rank's failure ends
 /// the run instead of leaving the others waiting at the next exchange.
-[[noreturn]] void abort_all(const std::string& message);
+[[noreturn]] void abort_all(const std::string& message, int code = 1);
 
 class MpiHalo final : public sem::Halo {
  public:
-  MpiHalo(MPI_Comm comm, sem::SlabLayout layout, std::size_t nyn, std::size_t nzn);
+  /// This rank's slab (of the ranks of comm) of the box of grid `global`.
+  MpiHalo(MPI_Comm comm, const sem::BoxGrid& global);
   double sum(double x) const override;
+  void sum_in_place(std::vector<double>& x) const override;
+  void broadcast(std::vector<double>& x, int root) const override;
   double max(double x) const override;
   void scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
             std::vector<std::uint64_t>& total) const override;

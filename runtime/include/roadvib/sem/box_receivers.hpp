@@ -14,8 +14,12 @@
 
 namespace roadvib::sem {
 
-/// Locates a receiver; InputError("receiver NAME", ...) when it lies outside the box.
+/// Locates a receiver; InputError("receiver NAME", ...) when it lies outside the box. On one process's slab of
+/// a box (ElasticBox::halo) the receiver is located in the whole box and has weights (on the slab's nodes)
+/// only on the rank that owns its element: the other ranks record zero, so that a sum over the ranks is exact.
 ground::Receiver locate_receiver(const ElasticBox& box, std::string name, const std::array<double, 3>& p);
+/// The same on a grid.
+ground::Receiver locate_receiver(const BoxGrid& grid, const Gll& gll, std::string name, const std::array<double, 3>& p);
 
 /// The state at the start of the step just taken at every receiver: state[9 r + c] (kReceiverComponents).
 void step_state(const std::vector<ground::Receiver>& receivers, const ExplicitStepper& s, std::vector<double>& state);

@@ -139,6 +139,10 @@ class ElasticBox {
   void set_halo(std::shared_ptr<const Halo> halo);
   /// The exchange with the other slabs, or null for a whole box.
   const Halo* halo() const { return halo_.get(); }
+  /// The parity of the whole box's x index of this box's first element column (0 for a whole box): the element
+  /// loops colour by the whole box's parities, so that a slab adds the forces at each node in the whole box's
+  /// order (and its results equal the whole box's bit for bit).
+  std::size_t colour_x_offset() const { return colour_x_offset_; }
 
   /// DOF index of component c (0 x, 1 y, 2 z) of grid node n.
   static std::size_t dof(std::size_t node, int c) { return 3 * node + std::size_t(c); }
@@ -156,6 +160,7 @@ class ElasticBox {
   double layer_thickness_ = 0;
   std::shared_ptr<const PerfectlyMatchedLayer> pml_;
   std::shared_ptr<const Halo> halo_;
+  std::size_t colour_x_offset_ = 0;
   std::vector<std::uint8_t> fixed_;
   bool has_beta_ = false;
 };

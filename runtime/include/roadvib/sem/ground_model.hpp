@@ -11,6 +11,8 @@
 // (conforming), which makes the paper's road-soil tie exact.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,7 +53,11 @@ struct GroundModel {
   double surface_z_m(double y_m) const;
 };
 
-/// Validates the spec (InputError naming the item) and builds the model.
-GroundModel build_ground_model(const GroundModelSpec& spec);
+/// Makes the exchange of this process's slab of a box of the given grid (a box split over processes).
+using HaloFactory = std::function<std::shared_ptr<const Halo>(const BoxGrid& whole)>;
+
+/// Validates the spec (InputError naming the item) and builds the model; with make_halo, this process's slab
+/// of it (slab_partition.hpp: its box, element flags and road flags are the slab's; the halo keeps the whole grid).
+GroundModel build_ground_model(const GroundModelSpec& spec, const HaloFactory& make_halo = nullptr);
 
 }  // namespace roadvib::sem

@@ -71,6 +71,8 @@ struct GroundRunResult {
   int substeps = 1;
   std::size_t resumed_step = 0;  ///< the step a checkpoint resumed from (0: from the start)
   std::size_t checkpoints = 0;   ///< checkpoints written (the final one included)
+  std::size_t halo_updates = 0;  ///< split over processes: ghost-plane exchanges (0 on one process)
+  double halo_s = 0;             ///< and their seconds on the slowest rank
 };
 
 /// Steps the model under `loads` (whose forces are read at t_begin + t). Times in the recorder run from 0

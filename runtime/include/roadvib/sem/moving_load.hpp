@@ -55,7 +55,7 @@ struct WheelPatch {
 
 /// Appends the consistent nodal forces of one downward force F_N spread uniformly over the rectangle
 /// [x0, x1] x [y0, y1] of the box's top surface z = 0 (which must lie inside the box: InputError "contact
-/// patch" otherwise).
+/// patch" otherwise). On one process's slab of a box, the whole box's DOFs.
 void add_patch_forces(const ElasticBox& box, double x0_m, double x1_m, double y0_m, double y1_m, double F_N,
                       std::vector<std::pair<std::size_t, double>>& out);
 
@@ -63,7 +63,8 @@ class MovingTyreLoads {
  public:
   /// Checks the options and the y position of every wheel whose y is constant in time against the road
   /// strip and the box (InputError "contact patch", "track width", "road strip", "y_path_m", "x_shift_m";
-  /// a wheel of a per-wheel file: "--forces y_wheel{j}_m", naming the wheel). Keeps a reference to `box`.
+  /// a wheel of a per-wheel file: "--forces y_wheel{j}_m", naming the wheel). Keeps the box's grid (the whole
+  /// box's when `box` is one process's slab: the nodal forces are then the whole box's DOFs).
   MovingTyreLoads(const ElasticBox& box, WheelForces forces, MovingLoadOptions options = {});
   /// Per-axle histories: the wheels of wheels_from_axles(forces, options.track_width_m).
   MovingTyreLoads(const ElasticBox& box, const AxleForces& forces, MovingLoadOptions options = {});
@@ -104,7 +105,8 @@ class MovingTyreLoads {
   /// centred at box y leaves the road strip or the box; `t_s` < 0: y is constant (no time in the message).
   void check_y(std::size_t wheel, double y_box_m, double t_s) const;
 
-  const ElasticBox& box_;
+  BoxGrid grid_;  // the whole box's (also when the box is one process's slab)
+  Gll gll_;
   WheelForces forces_;
   MovingLoadOptions opt_;
   std::vector<double> gl_x_, gl_w_;  // Gauss-Legendre rule on [-1, 1] exact to degree >= N

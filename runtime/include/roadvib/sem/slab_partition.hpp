@@ -72,20 +72,36 @@ bool absorbing_layer_fits_slabs(const BoxGrid& global, const SlabLayout& s, doub
 /// other ranks. The packing of node planes is here; the transport (MPI, or none) in the subclasses.
 class Halo {
  public:
-  Halo(SlabLayout layout, std::size_t nyn, std::size_t nzn);
+  /// The layout of this rank's slab of the box of grid `global`.
+  Halo(SlabLayout layout, BoxGrid global);
   virtual ~Halo() = default;
   const SlabLayout& layout() const { return layout_; }
+  /// The whole box's grid (where loads and receivers are located).
+  const BoxGrid& global_grid() const { return global_; }
+  /// The local node of a node of the whole box, or false when the node is not in the local box.
+  bool local_node(std::size_t global_node, std::size_t& local) const;
+  /// Whether this rank owns the element of the whole box with x index ex.
+  bool owns_column(std::size_t ex) const { return ex >= layout_.e_begin && ex < layout_.e_end; }
+  /// The rank that owns the element columns of x index ex.
+  int column_owner(std::size_t ex) const;
 
   /// Overwrites the ghost node planes of v (three values per node of the local box, ElasticBox::dof order)
   /// with the values of the ranks that own them. Collective.
   void update_ghosts(double* v) const;
   /// The number of values one update_ghosts call sends, over all ranks (the halo's size).
   std::size_t values_sent_per_update() const;
+  /// update_ghosts calls so far and their wall-clock seconds on this rank (packing, messages, waiting).
+  std::size_t updates() const { return updates_; }
+  double update_seconds() const { return update_s_; }
   /// Whether DOF i of the local box belongs to this rank.
   bool owns_dof(std::size_t i) const { return layout_.owns_plane((i / 3) % nxn_); }
 
   /// Sum and maximum over the ranks. Collective.
   virtual double sum(double x) const = 0;
+  /// Every entry summed over the ranks, on every rank. Collective.
+  virtual void sum_in_place(std::vector<double>& x) const = 0;
+  /// x of rank `root` on every rank (x has the same size on all). Collective.
+  virtual void broadcast(std::vector<double>& x, int root) const = 0;
   virtual double max(double x) const = 0;
   /// Per entry: the sum over the ranks below this one (exclusive prefix), and over all ranks. Collective.
   virtual void scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
@@ -101,8 +117,11 @@ class Halo {
   void pack(const double* v, std::size_t lo, std::size_t hi, std::vector<double>& buf) const;
   void unpack(double* v, std::size_t lo, std::size_t hi, const std::vector<double>& buf) const;
   SlabLayout layout_;
+  BoxGrid global_;
   std::size_t nxn_, nyn_, nzn_;
   mutable std::vector<double> to_lower_, to_upper_, from_lower_, from_upper_;
+  mutable std::size_t updates_ = 0;
+  mutable double update_s_ = 0;
 };
 
 }  // namespace roadvib::sem
