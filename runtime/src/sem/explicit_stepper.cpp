@@ -269,6 +269,16 @@ std::vector<std::uint8_t> ExplicitStepper::init_local_time_stepping(const LocalT
     if (touch[e]) for_nodes(e, [&](std::size_t nd) { sub_node[nd] = 1; });
   }
   touch_fine_ = box.element_set(touch);
+  if (box.halo()) {
+    // The substeps exchange the increment d at the substep nodes of the ghost planes only: the owners' flags
+    // say which (a ghost's own flag can miss an element of another rank; the nodes it misses are not read).
+    std::vector<double> flag(box.n_dofs(), 0.0);
+    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) flag[ElasticBox::dof(nd, 0)] = sub_node[nd];
+    box.halo()->update_ghosts(flag.data());
+    std::vector<std::uint8_t> owner_flag(g.n_nodes());
+    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) owner_flag[nd] = flag[ElasticBox::dof(nd, 0)] != 0;
+    sub_halo_ = box.halo()->pattern(owner_flag);
+  }
   for (std::size_t nd = 0; nd < g.n_nodes(); ++nd)
     for (int c = 0; c < 3; ++c) {
       if (fine_node[nd]) fine_dofs_.push_back(ElasticBox::dof(nd, c));
@@ -316,7 +326,7 @@ void ExplicitStepper::fine_substeps(const double* u, std::vector<double>& r) {
       const double dn = s == 0 ? 0.5 * c * acc : 2 * lts_delta_ * d_[i] - d_prev_[i] + c * acc;
       d_prev_[i] = d_[i], d_[i] = dn;
     }
-    if (box_.halo()) box_.halo()->update_ghosts(d_.data());
+    if (box_.halo()) box_.halo()->update_ghosts(d_.data(), sub_halo_);
     const double t_next = s == 0 ? lts_delta_ : 2 * lts_delta_ * t_cur - t_prev;
     t_prev = t_cur, t_cur = t_next;
   }

@@ -89,7 +89,14 @@ GroundModel build_ground_model(const GroundModelSpec& s, const HaloFactory& make
   }
   g.z_m = z;
   // This process's slab of the box when it is split over processes (slab_partition.hpp).
-  std::shared_ptr<const Halo> halo = make_halo ? make_halo(g) : nullptr;
+  std::shared_ptr<const Halo> halo;
+  try {
+    if (make_halo) halo = make_halo(g);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("mpirun -np", fmt::format("{}: the box has {} element columns along x, and each rank needs one of "
+                                               "its own besides its ghost column: use fewer ranks",
+                                               e.what(), g.nex()));
+  }
   if (halo)
     require(absorbing_layer_fits_slabs(g, halo->layout(), al), "mpirun -np",
             fmt::format("{} ranks cut the box (x {:g}..{:g} m) into slabs thinner than its absorbing layer ({:g} m) at "

@@ -15,13 +15,16 @@ bool SlabLayout::local_plane(std::size_t global_ix, std::size_t& local_ix) const
 
 SlabLayout slab_layout(std::size_t nex, int order, int rank, int ranks) {
   if (ranks < 1 || rank < 0 || rank >= ranks || order < 1) throw std::invalid_argument("slab_layout: bad rank or order");
-  if (nex < std::size_t(ranks))
-    throw std::invalid_argument("slab_layout: the box has fewer element columns along x than there are ranks");
+  if (nex < 2 * std::size_t(ranks) - 1)
+    throw std::invalid_argument("slab_layout: the box has too few element columns along x for this many ranks");
   SlabLayout s;
   s.rank = rank, s.ranks = ranks, s.order = order, s.global_nex = nex;
-  const std::size_t base = nex / std::size_t(ranks), extra = nex % std::size_t(ranks), r = std::size_t(rank);
-  s.e_begin = r * base + std::min(r, extra);
-  s.e_end = s.e_begin + base + (r < extra ? 1 : 0);
+  // The columns each rank computes (its own, and the ghost column above rank 0) as even as they can be.
+  const std::size_t total = nex + std::size_t(ranks) - 1, base = total / std::size_t(ranks),
+                    extra = total % std::size_t(ranks);
+  auto computed = [&](std::size_t q) { return base + (q < extra ? 1 : 0); };
+  for (std::size_t q = 0; q < std::size_t(rank); ++q) s.e_begin += computed(q) - (q > 0 ? 1 : 0);
+  s.e_end = s.e_begin + computed(std::size_t(rank)) - (rank > 0 ? 1 : 0);
   s.local_e_begin = rank > 0 ? s.e_begin - 1 : 0;
   const std::size_t n = std::size_t(order);
   s.own_lo = (s.e_begin - s.local_e_begin) * n;
@@ -108,6 +111,41 @@ void Halo::update_ghosts(double* v) const {
   exchange(to_lower_, to_upper_, from_lower_, from_upper_);
   if (lower) unpack(v, 0, s.own_lo, from_lower_);
   if (upper) unpack(v, s.own_hi, nxn_, from_upper_);
+  ++updates_;
+  update_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Halo::Pattern Halo::pattern(const std::vector<std::uint8_t>& node_flag) const {
+  const SlabLayout& s = layout_;
+  Pattern p;
+  if (s.ranks == 1) return p;
+  const std::size_t n = std::size_t(s.order);
+  auto add = [&](std::size_t lo, std::size_t hi, std::vector<std::size_t>& list) {
+    for (std::size_t iz = 0; iz < nzn_; ++iz)
+      for (std::size_t iy = 0; iy < nyn_; ++iy)
+        for (std::size_t ix = lo; ix < hi; ++ix) {
+          const std::size_t node = ix + nxn_ * (iy + nyn_ * iz);
+          if (node_flag[node])
+            for (std::size_t c = 0; c < 3; ++c) list.push_back(3 * node + c);
+        }
+  };
+  if (s.rank > 0) add(s.own_lo, s.own_lo + 1, p.send_lower), add(0, s.own_lo, p.recv_lower);
+  if (s.rank + 1 < s.ranks) add(s.own_hi - n, s.own_hi, p.send_upper), add(s.own_hi, nxn_, p.recv_upper);
+  return p;
+}
+
+void Halo::update_ghosts(double* v, const Pattern& p) const {
+  if (layout_.ranks == 1) return;
+  const auto start = std::chrono::steady_clock::now();
+  auto gather = [&](const std::vector<std::size_t>& list, std::vector<double>& buf) {
+    buf.resize(list.size());
+    for (std::size_t k = 0; k < list.size(); ++k) buf[k] = v[list[k]];
+  };
+  gather(p.send_lower, to_lower_), gather(p.send_upper, to_upper_);
+  from_lower_.resize(p.recv_lower.size()), from_upper_.resize(p.recv_upper.size());
+  exchange(to_lower_, to_upper_, from_lower_, from_upper_);
+  for (std::size_t k = 0; k < p.recv_lower.size(); ++k) v[p.recv_lower[k]] = from_lower_[k];
+  for (std::size_t k = 0; k < p.recv_upper.size(); ++k) v[p.recv_upper[k]] = from_upper_[k];
   ++updates_;
   update_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -39,8 +39,9 @@ struct SlabLayout {
   bool local_plane(std::size_t global_ix, std::size_t& local_ix) const;
 };
 
-/// Rank `rank` of `ranks` slabs of nex element columns, split as evenly as the columns allow (the first
-/// nex % ranks slabs take one column more). Throws std::invalid_argument when a rank would hold no column.
+/// Rank `rank` of `ranks` slabs of nex element columns, split so that the columns each rank computes (its
+/// own and, above rank 0, its ghost column) are as even as they can be. Throws std::invalid_argument when a
+/// rank would own no column (nex < 2 ranks - 1).
 SlabLayout slab_layout(std::size_t nex, int order, int rank, int ranks);
 
 /// The grid of a rank's local box: the global grid's x edges of its elements, its interior x faces free.
@@ -88,6 +89,15 @@ class Halo {
   /// Overwrites the ghost node planes of v (three values per node of the local box, ElasticBox::dof order)
   /// with the values of the ranks that own them. Collective.
   void update_ghosts(double* v) const;
+  /// The DOFs of one exchange of some nodes only, in the order both sides pack them.
+  struct Pattern {
+    std::vector<std::size_t> send_lower, send_upper, recv_lower, recv_upper;
+  };
+  /// The pattern of the flagged nodes of the exchanged planes: node_flag must hold this rank's flags at its
+  /// owned nodes (what it sends) and the owners' flags at its ghosts (what it receives; exchange them first).
+  Pattern pattern(const std::vector<std::uint8_t>& node_flag) const;
+  /// update_ghosts over a pattern's DOFs only. Collective.
+  void update_ghosts(double* v, const Pattern& p) const;
   /// The number of values one update_ghosts call sends, over all ranks (the halo's size).
   std::size_t values_sent_per_update() const;
   /// update_ghosts calls so far and their wall-clock seconds on this rank (packing, messages, waiting).
