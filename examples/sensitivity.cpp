@@ -6,6 +6,8 @@
 // Sample runs (quick default: coarse ground, resolved to 12 Hz; --full: the paper's 50 Hz, long):
 //   ./build/default/examples/sensitivity --out results/sensitivity
 //   ./build/default/examples/sensitivity --case examples/cases/sensitivity.toml --out results/sens
+//   ./build/default/examples/sensitivity --full --slurm jobs/sens --out results/sens   # a Slurm job array
+//   bash jobs/sens/submit.sh        # or bash jobs/sens/run_local.sh: every task here, then the collect step
 // Writes DIR/ppv_vs_distance.csv (distance_m, then <scenario>_ppv_z_mm_s per scenario (PPV = max |v_z|, paper
 // eq. 4), then <scenario>_ppv_vector_mm_s), DIR/ppv_vs_distance.png (Fig. 7: (a) shapes, (b) speeds), and
 // DIR/summary.json (per scenario the PPV arrays, seconds, peak memory, their estimates, warnings; PPV(60)/PPV(30)
@@ -26,6 +28,7 @@
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/program.hpp"
 #include "roadvib/common/plot.hpp"
+#include "scenario_array.hpp"
 #include "sensitivity_plan.hpp"
 
 using namespace roadvib;
@@ -102,6 +105,21 @@ std::vector<double> parse_speeds(const std::string& text) {
   return v;
 }
 
+/// argv[1..] without the options named in `drop` (each with its value: "--x V" or "--x=V").
+std::vector<std::string> arguments_without(int argc, char** argv, const std::vector<std::string>& drop) {
+  std::vector<std::string> out;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    bool dropped = false;
+    for (const auto& d : drop) {
+      if (a == d) dropped = true, ++i;  // and its value
+      if (a.rfind(d + "=", 0) == 0) dropped = true;
+    }
+    if (!dropped) out.push_back(a);
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,6 +129,15 @@ int main(int argc, char** argv) {
   std::string only, sweep_text;
   app.add_option("--scenarios", only, "run only these scenarios (comma-separated names)");
   app.add_option("--sweep-kmh", sweep_text, "speeds of the sweep of the base obstacle, km/h, comma-separated (\"\": none)");
+  std::string slurm_dir, collect_dir;
+  int slurm_cpus = 2;
+  app.add_option("--slurm", slurm_dir,
+                 "write the scenarios as a Slurm job array into DIR instead of running them: one task per scenario, then "
+                 "a collect step (DIR/submit.sh submits them, DIR/run_local.sh runs the same here)");
+  app.add_option("--slurm-cpus", slurm_cpus, "cores per task of the job array (OMP_NUM_THREADS of each task)")->check(CLI::PositiveNumber);
+  app.add_option("--collect", collect_dir,
+                 "assemble ppv_vs_distance.csv/.png and summary.json from the tasks of a job array written by --slurm DIR "
+                 "(with the same other options)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -141,6 +168,7 @@ int main(int argc, char** argv) {
       plan = kept;
     }
     require(!plan.empty(), "sensitivity.scenarios", "no scenario to run");
+    require(slurm_dir.empty() || collect_dir.empty(), "--collect", "give either --slurm (write the array) or --collect");
     const bool lead_given = base.has("ground.lead_m");
     for (auto& p : plan) set_lead(p);
     // With the Green's functions every scenario takes the longest lead: the same reach along x for all, so
@@ -160,6 +188,27 @@ int main(int argc, char** argv) {
 
     check_case(base);
     for (const auto& p : plan) check_case(p.rc);
+    if (!slurm_dir.empty()) {
+      // One task per scenario: this command restricted to it (with the lead it has in the whole plan).
+      ScenarioArray a;
+      a.dir = slurm_dir, a.workdir = std::filesystem::current_path(), a.cpus_per_task = slurm_cpus;
+      a.job_name = "roadvib-sensitivity";
+      for (const auto& p : plan) a.scenarios.push_back(p.name);
+      const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+      a.task_command = {self};
+      for (auto& x : arguments_without(argc, argv, {"--slurm", "--slurm-cpus", "--scenarios", "--out"}))
+        a.task_command.push_back(x);
+      const bool green = base.text("ground.method") == "green";
+      if (green && !lead_given) a.task_command.push_back("--set"), a.task_command.push_back("ground.lead_m=" + plan[0].rc.text("ground.lead_m"));
+      a.collect_command = {self};
+      for (auto& x : arguments_without(argc, argv, {"--slurm", "--slurm-cpus"})) a.collect_command.push_back(x);
+      a.first_fills_cache = green;
+      write_scenario_array(a);
+      std::printf("sensitivity: %zu scenarios written as a job array in %s: submit with %s/submit.sh (Slurm), or run "
+                  "here with %s/run_local.sh; the collect step writes the tables and plots\n",
+                  plan.size(), slurm_dir.c_str(), slurm_dir.c_str(), slurm_dir.c_str());
+      return 0;
+    }
     auto dir = open_output(base);
     const double fmax = std::stod(base.text("ground.fmax_hz"));
     std::printf("sensitivity: %zu scenarios; ground resolved to %g Hz%s: PPV and spectra above %g Hz are not resolved. "
@@ -169,7 +218,9 @@ int main(int argc, char** argv) {
     std::printf("log: %s\n", dir->final_path("pipeline.log").c_str());
     std::vector<PipelineResult> res;
     json warnings = json::array();
-    for (std::size_t i = 0; i < plan.size(); ++i) {
+    for (std::size_t i = 0; i < plan.size() && !collect_dir.empty(); ++i)  // the tasks of a job array ran them
+      res.push_back(read_scenario_result(std::filesystem::path(collect_dir) / "runs" / plan[i].name, plan[i].name));
+    for (std::size_t i = 0; i < plan.size() && collect_dir.empty(); ++i) {
       const auto& p = plan[i];
       std::printf("scenario %zu/%zu %s: %s at %g km/h\n", i + 1, plan.size(), p.name.c_str(), p.obstacle_type.c_str(),
                   p.speed_km_h);
@@ -198,6 +249,10 @@ int main(int argc, char** argv) {
     s["version"] = ROADVIB_VERSION;
     s["case"] = base.file.empty() ? json(nullptr) : json(base.file);
     s["resolved_case"] = "resolved_case.toml";
+    if (!collect_dir.empty()) {  // each task's folder keeps its scenario's stages and resolved case
+      s["resolved_case"] = nullptr;
+      s["collected_from"] = std::filesystem::absolute(collect_dir).lexically_normal().string() + "/runs";
+    }
     s["representative_data"] = true;
     s["ground_fmax_hz"] = fmax;
     s["ppv_definition"] = "PPV_z = max |v_z(t)| (paper eq. 4) of the high-passed free-field velocity; vector: max |v(t)|";
@@ -256,6 +311,12 @@ int main(int argc, char** argv) {
       for (const auto& id : p.changed)
         if (id.rfind("obstacle.", 0) == 0) x.obstacle[id.substr(9)] = p.rc.values.at(id);
       ran.scenarios->push_back(x);
+    }
+    if (!collect_dir.empty()) {
+      dir->commit();
+      std::printf("sensitivity: collected %zu scenarios from %s/runs: wrote %s, ppv_vs_distance.png, summary.json\n",
+                  plan.size(), collect_dir.c_str(), dir->final_path("ppv_vs_distance.csv").c_str());
+      return 0;
     }
     std::size_t fill = 0;
     while (fill < plan.size() && !plan[fill].base_obstacle) ++fill;

@@ -170,6 +170,7 @@ void ExplicitStepper::init_factors(double tau) {
   require(tau >= 0, "damping cut-off", "the low-pass time constant must not be negative");
   tau_ = tau, relax_ = tau > 0 ? std::exp(-dt_ / tau) : 0;
   if (tau > 0) vf_.assign(box_.n_dofs(), 0);
+  if (box_.halo()) v_halo_ = box_.halo()->upper_plane_pattern();
   const std::size_t n = box_.n_dofs();
   u_.assign(n, 0), u_prev_.assign(n, 0), v_.assign(n, 0), v_prev_.assign(n, 0), r_.assign(n, 0);
   a_.assign(n, 0), b_.assign(n, 0);
@@ -399,8 +400,14 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
   update(n);
   if (const Halo* halo = box_.halo()) {  // a slab's ghosts from their owners (slab_partition.hpp)
     halo->update_ghosts(u_.data());
-    halo->update_ghosts(v_.data());
-    if (tau_ > 0) halo->update_ghosts(vf_.data());
+    if (tau_ > 0) {
+      // The elements read the low-passed velocity; the velocity itself only where receivers read it, in the
+      // owned elements: their one ghost plane is the upper one.
+      halo->update_ghosts(vf_.data());
+      halo->update_ghosts(v_.data(), v_halo_);
+    } else {
+      halo->update_ghosts(v_.data());
+    }
   }
   ++steps_;
   if (non_finite_) report_non_finite(f_ext);

@@ -134,6 +134,13 @@ Halo::Pattern Halo::pattern(const std::vector<std::uint8_t>& node_flag) const {
   return p;
 }
 
+Halo::Pattern Halo::upper_plane_pattern() const {
+  std::vector<std::uint8_t> all(nxn_ * nyn_ * nzn_, 1);
+  Pattern p = pattern(all);
+  p.send_upper.clear(), p.recv_lower.clear();
+  return p;
+}
+
 void Halo::update_ghosts(double* v, const Pattern& p) const {
   if (layout_.ranks == 1) return;
   const auto start = std::chrono::steady_clock::now();

@@ -147,6 +147,7 @@ class ExplicitStepper {
   std::vector<std::size_t> fine_dofs_, sub_dofs_;
   std::vector<double> uc_, zf_, y_, d_, d_prev_, w_;
   Halo::Pattern sub_halo_;  // on a slab: the ghost-plane substep DOFs the substeps exchange
+  Halo::Pattern v_halo_;    // on a slab with band-limited damping: the velocity's upper ghost plane
   PerfectlyMatchedLayer::State pml_;  // the layer's memory variables (empty without a layer)
   bool non_finite_ = false;  // a velocity of the last step is not finite
 };

@@ -96,6 +96,9 @@ class Halo {
   /// The pattern of the flagged nodes of the exchanged planes: node_flag must hold this rank's flags at its
   /// owned nodes (what it sends) and the owners' flags at its ghosts (what it receives; exchange them first).
   Pattern pattern(const std::vector<std::uint8_t>& node_flag) const;
+  /// The pattern of the upper ghost plane alone (each rank's first owned plane, sent down): what an owned
+  /// element reads of a field that no element's force needs (the velocity the receivers interpolate).
+  Pattern upper_plane_pattern() const;
   /// update_ghosts over a pattern's DOFs only. Collective.
   void update_ghosts(double* v, const Pattern& p) const;
   /// The number of values one update_ghosts call sends, over all ranks (the halo's size).
