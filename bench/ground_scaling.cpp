@@ -11,9 +11,10 @@
 
 namespace roadvib::bench {
 
-namespace {
-
 namespace fs = std::filesystem;
+
+#ifdef ROADVIB_MPIEXEC
+namespace {
 
 struct Case {
   const char* name;
@@ -28,6 +29,7 @@ std::string read_file(const fs::path& p) {
 }
 
 }  // namespace
+#endif
 
 int ground_scaling(const fs::path& dir, const fs::path& forces, double fmax, double duration) {
 #ifndef ROADVIB_MPIEXEC
