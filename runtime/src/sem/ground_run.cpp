@@ -182,7 +182,7 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
   const BoxGrid& g = box.grid();
   // One process's slab of a box split over processes (slab_partition.hpp): the counts are the whole box's,
   // the loads (the whole box's DOFs) go to the slab's copies of their nodes, each receiver is recorded by
-  // the rank that owns it and summed over the ranks at the end.
+  // the rank that owns it and broadcast from there at the end.
   const Halo* halo = box.halo();
   const BoxGrid& whole = halo ? halo->global_grid() : g;
   res.n_elements = whole.n_elements(), res.n_nodes = whole.n_nodes(), res.n_dofs = 3 * whole.n_nodes();
@@ -232,6 +232,11 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
   } else if (cp.enabled() && cp.resume) {
     log << fmt::format("no checkpoint of this run in {}: it starts from the beginning\n", cp.file.parent_path().string());
   }
+  // Split over processes, every rank resumes from the same step (or none does): its own file of one stop.
+  if (halo && cp.enabled() && cp.resume && halo->max(double(ls.next_step)) != -halo->max(-double(ls.next_step)))
+    throw InputError("--resume", fmt::format("the ranks' checkpoints in {} are not of one stop (this rank's resumes at "
+                                             "step {}): resume needs every rank's file of the same interrupted run",
+                                             cp.file.parent_path().string(), ls.next_step));
   std::vector<double>& block_sum = ls.block_sum;
   double& block_t = ls.block_t;
   using Clock = std::chrono::steady_clock;
