@@ -16,7 +16,7 @@ echo "2 ranks: receivers.csv equal to the one-process run byte for byte"
 # Interrupted and resumed: SIGINT to mpirun (forwarded to the ranks) part-way through the stepping.
 "$mpiexec" -np 2 --oversubscribe "$bin/ground_response" "${args[@]}" --checkpoint-every-s 1000 --out cut > cut.log 2>&1 &
 pid=$!
-for _ in $(seq 1 300); do grep -q "stepping" cut.log 2>/dev/null && break; sleep 0.05; done
+for _ in $(seq 1 600); do grep -q "^ground model: order" cut.log 2>/dev/null && break; sleep 0.05; done  # set up
 sleep 0.5
 kill -INT "$pid" || true
 wait "$pid" && { echo "the interrupted run did not stop"; exit 1; } || true

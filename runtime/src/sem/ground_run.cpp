@@ -216,6 +216,7 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
                                        stepper.substeps(), stepper.lts_stability_ratio())
                          : std::string());
   if (halo) log << slab_report(*halo, box);
+  log.flush();  // the stepping starts: a log that is a file shows how the model was set up
   std::optional<BoxSnapshots> snaps;
   require(!halo || c.snapshot_every == 0, "snapshot_every", "a run split over processes writes no snapshots (give 0)");
   if (dir && c.snapshot_every > 0) snaps.emplace(box, *dir, BoxSnapshots::Part::surface, c.snapshot_every, "surface");
