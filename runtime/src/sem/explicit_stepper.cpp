@@ -77,6 +77,15 @@ fem::InnerProduct plane_ordered_dot(const ElasticBox& box, const std::vector<dou
   };
 }
 
+/// On a slab, a per-node flag at the ghost nodes replaced by the flag of the rank that owns each.
+void take_owners_flags(const ElasticBox& box, std::vector<std::uint8_t>& node_flag) {
+  if (!box.halo()) return;
+  std::vector<double> v(box.n_dofs(), 0.0);
+  for (std::size_t nd = 0; nd < node_flag.size(); ++nd) v[ElasticBox::dof(nd, 0)] = node_flag[nd];
+  box.halo()->update_ghosts(v.data());
+  for (std::size_t nd = 0; nd < node_flag.size(); ++nd) node_flag[nd] = v[ElasticBox::dof(nd, 0)] != 0;
+}
+
 /// omega_max^2 of M^-1 K: power iteration (fem/largest_eigenvalue.hpp) on the symmetric
 /// S = M^-1/2 K M^-1/2 (same spectrum) with `minus_k(z, y)` doing y -= K z, from a start vector that is zero
 /// on the constrained DOFs. On a slab, z's ghosts come from their owners before each product.
@@ -257,13 +266,8 @@ std::vector<std::uint8_t> ExplicitStepper::init_local_time_stepping(const LocalT
             "local time stepping", "the fine elements (the road) must be undamped");
     for_nodes(e, [&](std::size_t nd) { fine_node[nd] = 1; });
   }
-  if (box.halo()) {
-    // A ghost node may be fine through an element of the rank that owns it: its owner knows.
-    std::vector<double> flag(box.n_dofs(), 0.0);
-    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) flag[ElasticBox::dof(nd, 0)] = fine_node[nd];
-    box.halo()->update_ghosts(flag.data());
-    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) fine_node[nd] = flag[ElasticBox::dof(nd, 0)] != 0;
-  }
+  // A ghost node may be fine through an element of the rank that owns it: its owner knows.
+  take_owners_flags(box, fine_node);
   for (std::size_t e = 0; e < g.n_elements(); ++e) {
     if (box.is_void(e)) continue;
     for_nodes(e, [&](std::size_t nd) { touch[e] = touch[e] || fine_node[nd]; });
@@ -273,11 +277,8 @@ std::vector<std::uint8_t> ExplicitStepper::init_local_time_stepping(const LocalT
   if (box.halo()) {
     // The substeps exchange the increment d at the substep nodes of the ghost planes only: the owners' flags
     // say which (a ghost's own flag can miss an element of another rank; the nodes it misses are not read).
-    std::vector<double> flag(box.n_dofs(), 0.0);
-    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) flag[ElasticBox::dof(nd, 0)] = sub_node[nd];
-    box.halo()->update_ghosts(flag.data());
-    std::vector<std::uint8_t> owner_flag(g.n_nodes());
-    for (std::size_t nd = 0; nd < g.n_nodes(); ++nd) owner_flag[nd] = flag[ElasticBox::dof(nd, 0)] != 0;
+    std::vector<std::uint8_t> owner_flag = sub_node;
+    take_owners_flags(box, owner_flag);
     sub_halo_ = box.halo()->pattern(owner_flag);
   }
   for (std::size_t nd = 0; nd < g.n_nodes(); ++nd)
