@@ -7,6 +7,10 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <stdexcept>
+#include <string>
+
+#include "roadvib/sem/gll.hpp"
 
 namespace roadvib::sem::detail {
 
@@ -15,6 +19,15 @@ struct BrickKernel {
   static constexpr int P = N + 1, Q = P * P * P;
   double D[P][P];   // D[i][m] = l_m'(x_i)
   double w3[Q];     // w_i w_j w_k
+
+  /// D and w3 of the GLL rule of order N.
+  void set_tables(const Gll& gll) {
+    for (int i = 0; i < P; ++i)
+      for (int m = 0; m < P; ++m) D[i][m] = gll.D[i][m];
+    for (int k = 0; k < P; ++k)
+      for (int j = 0; j < P; ++j)
+        for (int i = 0; i < P; ++i) w3[i + P * (j + P * k)] = gll.w[i] * gll.w[j] * gll.w[k];
+  }
 
   using MatP = Eigen::Matrix<double, P, P>;
   using MatX = Eigen::Matrix<double, P, 3 * P * P>;
@@ -113,5 +126,22 @@ struct BrickKernel {
     divergence(tx, ty, tz, fe);
   }
 };
+
+/// fn(Loop<N>(args...)) for the grid's order N (the kernel's orders 1..8); std::invalid_argument naming `who`
+/// for any other.
+template <template <int> class Loop, class Fn, class... Args>
+void with_order(int order, const char* who, Fn&& fn, const Args&... args) {
+  switch (order) {
+    case 1: return fn(Loop<1>(args...));
+    case 2: return fn(Loop<2>(args...));
+    case 3: return fn(Loop<3>(args...));
+    case 4: return fn(Loop<4>(args...));
+    case 5: return fn(Loop<5>(args...));
+    case 6: return fn(Loop<6>(args...));
+    case 7: return fn(Loop<7>(args...));
+    case 8: return fn(Loop<8>(args...));
+    default: throw std::invalid_argument(std::string(who) + ": order must be 1..8");
+  }
+}
 
 }  // namespace roadvib::sem::detail

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "brick_kernel.hpp"
 
@@ -49,12 +50,7 @@ struct ForceLoop {
   std::vector<std::array<double, P>> lam_u, mu_u;  // Lame constants per GLL level of each uniform region
 
   explicit ForceLoop(const ElasticBox& b) : box(b), g(b.grid()) {
-    const auto& gll = box.gll();
-    for (int i = 0; i < P; ++i)
-      for (int m = 0; m < P; ++m) kern.D[i][m] = gll.D[i][m];
-    for (int k = 0; k < P; ++k)
-      for (int j = 0; j < P; ++j)
-        for (int i = 0; i < P; ++i) kern.w3[i + P * (j + P * k)] = gll.w[i] * gll.w[j] * gll.w[k];
+    kern.set_tables(box.gll());
     const std::size_t nr = box.regions().size();
     lam.resize(nr), mu.resize(nr), beta.resize(nr), lam_u.resize(nr), mu_u.resize(nr);
     for (std::size_t r = 0; r < nr; ++r) {
@@ -322,18 +318,9 @@ namespace {
 /// Calls fn(ForceLoop<N>) for the grid's order.
 template <class Fn>
 void with_order(const ElasticBox& b, Fn&& fn) {
-  switch (b.grid().order) {
-    case 1: return fn(ForceLoop<1>(b));
-    case 2: return fn(ForceLoop<2>(b));
-    case 3: return fn(ForceLoop<3>(b));
-    case 4: return fn(ForceLoop<4>(b));
-    case 5: return fn(ForceLoop<5>(b));
-    case 6: return fn(ForceLoop<6>(b));
-    case 7: return fn(ForceLoop<7>(b));
-    case 8: return fn(ForceLoop<8>(b));
-    default: throw std::invalid_argument("ElasticBox: order must be 1..8");
-  }
+  detail::with_order<ForceLoop>(b.grid().order, "ElasticBox", std::forward<Fn>(fn), b);
 }
+
 }  // namespace
 
 void ElasticBox::subtract_internal_force(const double* u, const double* v, double* f) const {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "brick_kernel.hpp"
 #include "roadvib/sem/elastic_box.hpp"
@@ -21,13 +22,7 @@ struct PmlLoop {
   using K = detail::BrickKernel<N>;
   static constexpr int P = K::P, Q = K::Q;
   K kern;
-  explicit PmlLoop(const Gll& gll) {
-    for (int i = 0; i < P; ++i)
-      for (int m = 0; m < P; ++m) kern.D[i][m] = gll.D[i][m];
-    for (int k = 0; k < P; ++k)
-      for (int j = 0; j < P; ++j)
-        for (int i = 0; i < P; ++i) kern.w3[i + P * (j + P * k)] = gll.w[i] * gll.w[j] * gll.w[k];
-  }
+  explicit PmlLoop(const Gll& gll) { kern.set_tables(gll); }
 };
 
 /// One trapezoidal filter step (see the header): chi <- e chi + dt g; returns F[g] = chi - dt g / 2.
@@ -118,17 +113,7 @@ void pml_element_forces(const PmlLoop<N>& loop, const ElasticBox& box, const Per
 
 template <class Fn>
 void with_pml_order(const ElasticBox& b, Fn&& fn) {
-  switch (b.grid().order) {
-    case 1: return fn(PmlLoop<1>(b.gll()));
-    case 2: return fn(PmlLoop<2>(b.gll()));
-    case 3: return fn(PmlLoop<3>(b.gll()));
-    case 4: return fn(PmlLoop<4>(b.gll()));
-    case 5: return fn(PmlLoop<5>(b.gll()));
-    case 6: return fn(PmlLoop<6>(b.gll()));
-    case 7: return fn(PmlLoop<7>(b.gll()));
-    case 8: return fn(PmlLoop<8>(b.gll()));
-    default: throw std::invalid_argument("PerfectlyMatchedLayer: order must be 1..8");
-  }
+  detail::with_order<PmlLoop>(b.grid().order, "PerfectlyMatchedLayer", std::forward<Fn>(fn), b.gll());
 }
 
 }  // namespace
