@@ -234,7 +234,7 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   // that fails writing stops all ranks before the barrier, and the run can be resumed).
   const sem::Halo* halo = model.box.halo();
   if (!dir) {
-    halo->max(0.0);  // rank 0's commit
+    halo->barrier();  // rank 0's commit
     return finish_checkpoint(gc.checkpoint);
   }
   write_csv(dir->file("receivers.csv"), table);
@@ -252,7 +252,7 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
                        {"resumed_at_step", res.resumed_step}, {"written", res.checkpoints}};
   write_run_files(*dir, c, s, report, j);
   dir->commit();
-  if (halo) halo->max(0.0);  // the other ranks wait here for the commit
+  if (halo) halo->barrier();  // the other ranks wait here for the commit
   finish_checkpoint(gc.checkpoint);
   std::printf("wrote %s (and %sresolution.txt, case.toml, run.json)\n", dir->final_path("receivers.csv").c_str(),
               gc.snapshot_every > 0 ? "surface.pvd, " : "");

@@ -298,7 +298,7 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
       // a signal (each writes its checkpoint of that step).
       if (const int sig = int(halo->max(double(interrupt_signal()))); sig != 0) {
         if (cp.enabled()) checkpoint(s + 1, true);
-        halo->max(0.0);  // every rank's checkpoint is written before any of them stops
+        halo->barrier();  // every rank's checkpoint is written before any of them stops
         throw Interrupted(sig);
       }
     }

@@ -109,6 +109,8 @@ class Halo {
   /// Whether DOF i of the local box belongs to this rank.
   bool owns_dof(std::size_t i) const { return layout_.owns_plane((i / 3) % nxn_); }
 
+  /// Returns when every rank has called it.
+  void barrier() const { (void)max(0.0); }
   /// Sum and maximum over the ranks. Collective.
   virtual double sum(double x) const = 0;
   /// Every entry summed over the ranks, on every rank. Collective.
