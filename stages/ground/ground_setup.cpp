@@ -153,8 +153,7 @@ void check_ground_case(const GroundCase& c) {
   const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
   require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
   require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
-  require(c.absorbing_kind == "sponge" || c.absorbing_kind == "pml", "--absorbing-kind",
-          "expected sponge or pml, got '" + c.absorbing_kind + "'");
+  (void)sem::parse_absorbing_kind(c.absorbing_kind);  // InputError for another word
   require(std::isfinite(c.pml_kappa) && c.pml_kappa >= 1, "--pml-kappa", "must be >= 1 (1: no real stretch)" + got(c.pml_kappa));
   require(std::isfinite(c.pml_alpha) && c.pml_alpha >= 0, "--pml-alpha-per-s", "must be >= 0 (0: automatic)" + got(c.pml_alpha));
   require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
@@ -249,7 +248,7 @@ GroundSetup prepare_ground(const GroundCase& c) {
   const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
   ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;
   ms.absorbing_layer_m = layer, ms.absorbing_amplitude = c.absorbing_amplitude, ms.absorbing_growth = c.absorbing_growth;
-  ms.absorbing_kind = c.absorbing_kind == "pml" ? sem::AbsorbingLayer::Kind::pml : sem::AbsorbingLayer::Kind::sponge;
+  ms.absorbing_kind = sem::parse_absorbing_kind(c.absorbing_kind);
   ms.pml_alpha_per_s = c.pml_alpha, ms.pml_kappa_max = c.pml_kappa;
   ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
   ms.x_breaks_m = {c.receiver_x};

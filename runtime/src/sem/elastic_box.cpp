@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "brick_kernel.hpp"
+#include "roadvib/common/error.hpp"
 
 namespace roadvib::sem {
 
@@ -228,6 +229,12 @@ void ElasticBox::set_boundary_springs(const std::array<double, 3>& src, double a
     if (ey + 1 == g.ney() && g.faces[y_max] == Face::absorbing) face(1, false, hx, hz);
     if (ez == 0 && g.faces[z_min] == Face::absorbing) face(2, true, hx, hy);
   });
+}
+
+AbsorbingLayer::Kind parse_absorbing_kind(const std::string& text) {
+  if (text == "sponge") return AbsorbingLayer::Kind::sponge;
+  if (text == "pml") return AbsorbingLayer::Kind::pml;
+  throw InputError("--absorbing-kind", "must be sponge or pml, got '" + text + "'");
 }
 
 double AbsorbingLayer::alpha_max_per_s(double cs) const {

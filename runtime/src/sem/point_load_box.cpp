@@ -35,8 +35,7 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   require(std::isfinite(c.absorbing_layer_m), "--absorbing-layer-m", "must be finite");
   require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]");
   require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)");
-  require(c.absorbing_kind == "sponge" || c.absorbing_kind == "pml", "--absorbing-kind",
-          fmt::format("must be sponge or pml, got '{}'", c.absorbing_kind));
+  (void)parse_absorbing_kind(c.absorbing_kind);  // InputError for another word
   require(std::isfinite(c.pml_alpha_per_s) && c.pml_alpha_per_s >= 0, "--pml-alpha-per-s", "must be >= 0 (0: pi f0)");
   require(std::isfinite(c.pml_kappa_max) && c.pml_kappa_max >= 1, "--pml-kappa", "must be >= 1 (1: no real stretch)");
   if (c.pml_alpha_per_s == 0) c.pml_alpha_per_s = std::numbers::pi * c.f0_hz;  // Komatitsch and Martin 2007
@@ -76,7 +75,7 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
 
 AbsorbingLayer absorbing_layer(const PointLoadBoxCase& c) {
   return {c.absorbing_layer_m, c.absorbing_amplitude, 2,
-          c.absorbing_kind == "pml" ? AbsorbingLayer::Kind::pml : AbsorbingLayer::Kind::sponge, c.pml_alpha_per_s,
+          parse_absorbing_kind(c.absorbing_kind), c.pml_alpha_per_s,
           c.pml_kappa_max};
 }
 

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "roadvib/fem/material.hpp"
@@ -63,6 +64,9 @@ struct AbsorbingLayer {
   /// alpha_max, 1/s, for a material of shear speed cs.
   double alpha_max_per_s(double cs_m_s) const;
 };
+
+/// "sponge" or "pml"; InputError("--absorbing-kind") naming what was given otherwise.
+AbsorbingLayer::Kind parse_absorbing_kind(const std::string& text);
 
 class ElasticBox {
  public:
