@@ -19,7 +19,7 @@
 //   ./build/default/examples/ground_response --forces results/vehicle/contact_forces.csv --fmax-hz 15 --method green --out results/g
 // Over MPI (a build with Open MPI): `mpirun -np N ground_response ... --method direct` splits the box into N
 // slabs along x, one per rank (runtime sem/slab_partition.hpp); the receivers equal the one-process run's to
-// rounding, rank 0 writes the outputs; no snapshots.
+// rounding, rank 0 writes the outputs; each surface snapshot is a .pvtu over one .vtu piece per rank.
 // The stage itself (schema and run) is stages/ground.
 #include <cstdio>
 #include <optional>

@@ -169,6 +169,36 @@ void write_vtu(const std::filesystem::path& path, std::span<const std::array<dou
   if (!f) throw std::runtime_error("error writing " + path.string());
 }
 
+void write_pvtu(const std::filesystem::path& path, std::span<const DataArray> point_data,
+                std::span<const DataArray> cell_data, std::span<const std::string> pieces) {
+  if (pieces.empty()) throw InputError("pvtu pieces", "a parallel grid needs at least one piece");
+  for (const auto& piece : pieces) {
+    check_name(piece, "pvtu piece");
+    if (piece.front() == '/') throw InputError("pvtu piece", "'" + piece + "' must be relative to the .pvtu");
+  }
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+  f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"" << byte_order()
+    << "\" header_type=\"UInt64\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n";
+  auto arrays = [&](const char* tag, std::span<const DataArray> data) {
+    f << "    <" << tag << ">\n";
+    for (const auto& a : data) {
+      check_name(a.name, std::string(tag) + " name");
+      if (a.components != 1 && a.components != 3)
+        throw InputError(std::string(tag) + " " + a.name, "components must be 1 or 3");
+      f << "      <PDataArray type=\"Float64\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components << "\"/>\n";
+    }
+    f << "    </" << tag << ">\n";
+  };
+  arrays("PPointData", point_data);
+  arrays("PCellData", cell_data);
+  f << "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"coordinates_m\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (const auto& piece : pieces) f << "    <Piece Source=\"" << piece << "\"/>\n";
+  f << "  </PUnstructuredGrid>\n</VTKFile>\n";
+  f.close();
+  if (!f) throw std::runtime_error("error writing " + path.string());
+}
+
 void PvdSeries::add(double time_s, std::string relative_file) {
   if (!std::isfinite(time_s) || (!entries_.empty() && time_s <= entries_.back().first))
     throw InputError("pvd time_s", "snapshot time " + std::to_string(time_s) +

@@ -207,11 +207,9 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   const auto report =
       report_model(c, s, model, gc.steps, static_cast<std::size_t>(std::ceil(dur / dt)) + 1, gc.receivers.size());
   gc.snapshot_every = c.snapshot_every >= 0 ? c.snapshot_every : std::max(1, int(std::lround(0.02 / dt)));
-  if (ranks > 1) {
-    require(c.snapshot_every <= 0, "--snapshot-every", fmt::format("a run over {} processes writes no snapshots: give 0", ranks));
-    gc.snapshot_every = 0;
-    std::printf("processes: %d MPI ranks, one slab of the box along x each (no surface snapshots)\n", ranks);
-  }
+  if (ranks > 1)
+    std::printf("processes: %d MPI ranks, one slab of the box along x each%s\n", ranks,
+                gc.snapshot_every > 0 ? " (surface snapshots: one .vtu piece per rank, a .pvtu per snapshot)" : "");
   gc.progress = writer;
   gc.checkpoint = direct_checkpoint(c, checkpoints);
   std::fflush(stdout);

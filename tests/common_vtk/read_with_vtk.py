@@ -1,4 +1,5 @@
-# Reads a .vtu with VTK's own reader (vtkXMLUnstructuredGridReader), or a .pvd the way ParaView's
+# Reads a .vtu with VTK's own reader (vtkXMLUnstructuredGridReader), a .pvtu with its parallel reader
+# (vtkXMLPUnstructuredGridReader: the pieces as one grid), or a .pvd the way ParaView's
 # vtkPVDReader does (XML DataSet entries, each file read relative to the .pvd), and prints what VTK
 # found, one item a line, floats as repr() (exact); test_vtk_reader.cpp compares them with what it
 # wrote. vtkCellSizeFilter gives each cell's length/area/volume (VTK's own integration).
@@ -9,7 +10,7 @@ import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from vtkmodules.vtkIOXML import vtkXMLPUnstructuredGridReader, vtkXMLUnstructuredGridReader
 
 errors = []
 
@@ -43,7 +44,7 @@ def dump_grid(grid, out):
 
 out = []
 def read_vtu(path):
-    r = vtkXMLUnstructuredGridReader()
+    r = vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtkXMLUnstructuredGridReader()
     watch(r)
     r.SetFileName(path)
     r.Update()

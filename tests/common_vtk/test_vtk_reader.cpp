@@ -108,3 +108,18 @@ TEST(VtkReader, PvdCollection) {
   EXPECT_EQ(r["timesteps"], std::vector<double>{3});
   EXPECT_EQ(r["timestep_s"], (std::vector<double>{0.0, 12, 0.5e-3, 12, 1e-3, 12}));  // time, points per entry
 }
+
+TEST(VtkReader, PvtuOfTwoPiecesIsOneGrid) {
+  if (kPython.empty()) GTEST_SKIP() << "no python3 with VTK found at configure time";
+  const fs::path dir = scratch("vtk_pvtu");
+  auto g = test::two_hexes();
+  const std::vector<std::string> pieces{"g_p0.vtu", "g_p1.vtu"};
+  vtk::write_vtu(dir / pieces[0], g.points_m, g.cells, g.point_data, g.cell_data);
+  for (auto& p : g.points_m) p[0] += 10;  // the second piece beside the first
+  vtk::write_vtu(dir / pieces[1], g.points_m, g.cells, g.point_data, g.cell_data);
+  vtk::write_pvtu(dir / "g.pvtu", g.point_data, g.cell_data, pieces);
+  auto r = read_with_vtk(dir / "g.pvtu");
+  EXPECT_EQ(r["points"], std::vector<double>{2.0 * double(g.points_m.size())});
+  EXPECT_EQ(r["cells"], std::vector<double>{2.0 * double(g.cells.size())});
+  for (const auto& a : g.point_data) EXPECT_EQ(r["point_" + a.name].size(), 2 * a.values.size() + 1) << a.name;
+}

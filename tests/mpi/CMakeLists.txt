@@ -5,7 +5,8 @@ if(NOT ROADVIB_HAS_MPI)
   return()
 endif()
 add_executable(test_mpi_slabs test_mpi_slabs.cpp)
-target_link_libraries(test_mpi_slabs PRIVATE GTest::gtest roadvib_mpi)
+find_package(EXPAT REQUIRED)  # the snapshots read back by tests/common_vtk's reader
+target_link_libraries(test_mpi_slabs PRIVATE GTest::gtest roadvib_mpi EXPAT::EXPAT)
 roadvib_warnings(test_mpi_slabs)
 foreach(np 2 3)
   add_test(NAME MpiSlabs.ranks${np}

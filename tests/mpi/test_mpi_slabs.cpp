@@ -6,17 +6,26 @@
 // velocities of every owned node are equal bit for bit: the ranks draw the power iteration's start vector
 // from the whole box's sequence, sum its inner products per node plane in the whole box's order and colour
 // the elements by the whole box's parities, so every sum is formed in the same order. (4) A slab stepper
-// resumed from its own checkpoint continues bit for bit.
+// resumed from its own checkpoint continues bit for bit. (5) The snapshots' pieces, gathered and written by
+// rank 0 with a .pvtu, are together the whole box's snapshot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <unistd.h>
 
+#include "../common_vtk/vtu_arrays.hpp"
+#include "../support/files.hpp"
+#include "roadvib/common/output_dir.hpp"
 #include "roadvib/ground/ricker.hpp"
 #include "roadvib/mpi/mpi_halo.hpp"
+#include "roadvib/sem/box_snapshots.hpp"
 #include "roadvib/sem/elastic_box.hpp"
 #include "roadvib/sem/explicit_stepper.hpp"
 #include "roadvib/sem/run_checkpoint.hpp"
@@ -107,6 +116,31 @@ std::size_t load_node_global(const BoxGrid& g, std::size_t& ix) {
   return g.node(ix, iy, g.nzn() - 1);
 }
 
+/// One step of the whole box and of the slab under the Ricker force (on the slab where it holds the node).
+class SideBySide {
+ public:
+  SideBySide(const BoxInputs& in, const ElasticBox& slab) {
+    const SlabLayout& s = slab.halo()->layout();
+    std::size_t gix = 0, lix = 0;
+    const std::size_t gnode = load_node_global(in.grid, gix);
+    here_ = s.local_plane(gix, lix);
+    const std::size_t rest = (gnode - gix) / in.grid.nxn();  // iy + nyn iz: node = ix + nxn (iy + nyn iz)
+    whole_dof_ = ElasticBox::dof(gnode, 2), slab_dof_ = ElasticBox::dof(lix + slab.grid().nxn() * rest, 2);
+  }
+  void step(ExplicitStepper& whole, ExplicitStepper& slab) const {
+    const double f = ground::ricker(whole.t(), 25, 0.05, 1e4);
+    whole.step({{whole_dof_, f}});
+    if (here_)
+      slab.step({{slab_dof_, f}});
+    else
+      slab.step({});
+  }
+
+ private:
+  std::size_t whole_dof_ = 0, slab_dof_ = 0;
+  bool here_ = false;
+};
+
 /// Steps the whole box and this rank's slab side by side and checks the worst owned difference of u and v
 /// over all ranks against the largest |u| and |v|.
 void compare(const RunSetup& st, int steps) {
@@ -119,20 +153,8 @@ void compare(const RunSetup& st, int steps) {
   EXPECT_EQ(dt_slab, dt_whole);
   EXPECT_EQ(a.substeps(), b.substeps());
   const SlabLayout& s = slab.halo()->layout();
-  std::size_t gix = 0;
-  const std::size_t gnode = load_node_global(in.grid, gix);
-  std::size_t lix = 0;
-  const bool here = s.local_plane(gix, lix);
-  const std::size_t rest = (gnode - gix) / in.grid.nxn();  // iy + nyn iz: node = ix + nxn (iy + nyn iz)
-  const std::size_t ldof = ElasticBox::dof(lix + slab.grid().nxn() * rest, 2);
-  for (int n = 0; n < steps; ++n) {
-    const double f = ground::ricker(a.t(), 25, 0.05, 1e4);
-    a.step({{ElasticBox::dof(gnode, 2), f}});
-    if (here)
-      b.step({{ldof, f}});
-    else
-      b.step({});
-  }
+  const SideBySide load(in, slab);
+  for (int n = 0; n < steps; ++n) load.step(a, b);
   const BoxGrid& gl = slab.grid();
   double du = 0, dv = 0, umax = 0, vmax = 0;
   for (std::size_t iz = 0; iz < gl.nzn(); ++iz)
@@ -203,6 +225,107 @@ TEST(MpiSlabs, ResumedSlabContinuesBitForBit) {
   std::filesystem::remove(file);
   EXPECT_EQ(a.u(), b.u());
   EXPECT_EQ(a.v_half(), b.v_half());
+}
+
+/// A .vtu file's points, point data, cell count and cell centroids (each the sum of its nodes' coordinates,
+/// formed in the file's node order), read back by the independent reader of tests/common_vtk.
+struct VtuContent {
+  std::vector<std::array<double, 3>> points;
+  std::map<std::string, std::vector<double>> data;
+  std::vector<std::array<double, 3>> centroids;
+};
+
+VtuContent read_vtu(const std::filesystem::path& file) {
+  const auto doc = test::parse_xml(test::slurp(file));
+  VtuContent c;
+  const auto xyz = test::values<double>(doc->only("Points").only("DataArray"));
+  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) c.points.push_back({xyz[i], xyz[i + 1], xyz[i + 2]});
+  for (const char* name : {"displacement_m", "velocity_m_s"})
+    c.data[name] = test::values<double>(doc->only("PointData").only("DataArray", name));
+  const auto conn = test::values<std::int64_t>(doc->only("Cells").only("DataArray", "connectivity"));
+  const auto offsets = test::values<std::int64_t>(doc->only("Cells").only("DataArray", "offsets"));
+  std::int64_t from = 0;
+  for (std::int64_t to : offsets) {
+    std::array<double, 3> sum{0, 0, 0};
+    for (std::int64_t k = from; k < to; ++k)
+      for (int d = 0; d < 3; ++d) sum[std::size_t(d)] += c.points[std::size_t(conn[std::size_t(k)])][std::size_t(d)];
+    c.centroids.push_back(sum), from = to;
+  }
+  return c;
+}
+
+/// The surface and volume snapshots of the slabs, gathered by rank 0 into one .vtu piece per rank and a .pvtu,
+/// against the whole box's snapshot: every cell once, every point of the pieces a point of the whole box
+/// with its values bit for bit, every point of the whole box in a piece.
+TEST(MpiSlabs, SnapshotPiecesMakeTheWholeBoxSnapshot) {
+  namespace fs = std::filesystem;
+  const BoxInputs in = make_inputs(true);  // the road strip: side faces in the surface
+  const RunSetup st{AbsorbingLayer{}, 0, true};
+  const ElasticBox whole = build(in, st, nullptr);
+  const ElasticBox slab = build(in, st, make_halo(in.grid));
+  double dt = 0;
+  ExplicitStepper a = make_stepper(whole, in, st, dt), b = make_stepper(slab, in, st, dt);
+  const SideBySide load(in, slab);
+  const fs::path root = fs::temp_directory_path() / ("roadvib_mpi_snapshots_" + std::to_string(g_size));
+  const bool writer = g_rank == 0;
+  if (writer) fs::remove_all(root);
+  slab.halo()->barrier();
+  {
+    std::optional<OutputDir> whole_dir, slab_dir;
+    if (writer) whole_dir.emplace(root / "whole"), slab_dir.emplace(root / "slabs");
+    std::optional<BoxSnapshots> ws, wv;  // the whole box's: rank 0 only
+    if (writer)
+      ws.emplace(whole, *whole_dir, BoxSnapshots::Part::surface, 10, "surface"),
+          wv.emplace(whole, *whole_dir, BoxSnapshots::Part::volume, 10, "volume");
+    BoxSnapshots ss(slab, writer ? &*slab_dir : nullptr, BoxSnapshots::Part::surface, 10, "surface");
+    BoxSnapshots sv(slab, writer ? &*slab_dir : nullptr, BoxSnapshots::Part::volume, 10, "volume");
+    for (int n = 0; n < 25; ++n) {
+      load.step(a, b);
+      if (writer) ws->record(a), wv->record(a);
+      ss.record(b), sv.record(b);
+    }
+    EXPECT_EQ(ss.written().back().second, "snapshots/surface_00002.pvtu");
+    EXPECT_EQ(ss.files_of(ss.written().back().second).size(), std::size_t(g_size) + 1);
+    if (writer) {
+      ws->finish(), wv->finish(), ss.finish(), sv.finish();
+      whole_dir->commit(), slab_dir->commit();
+    }
+  }
+  if (writer) {
+    using Key = std::array<double, 3>;
+    for (const char* part : {"surface", "volume"}) {
+      SCOPED_TRACE(part);
+      const std::string k = std::string(part) + "_00002";
+      const VtuContent w = read_vtu(root / "whole" / "snapshots" / (k + ".vtu"));
+      std::map<Key, std::size_t> index;
+      for (std::size_t i = 0; i < w.points.size(); ++i) index[w.points[i]] = i;
+      const auto pvtu = test::parse_xml(test::slurp(root / "slabs" / "snapshots" / (k + ".pvtu")));
+      std::vector<const test::XmlNode*> sources;
+      pvtu->find_all("Piece", sources);
+      ASSERT_EQ(sources.size(), std::size_t(g_size));
+      std::vector<Key> centroids;
+      std::set<std::size_t> covered;
+      std::size_t mismatched = 0;
+      for (const auto* src : sources) {
+        const VtuContent p = read_vtu(root / "slabs" / "snapshots" / src->attrs.at("Source"));
+        centroids.insert(centroids.end(), p.centroids.begin(), p.centroids.end());
+        for (std::size_t i = 0; i < p.points.size(); ++i) {
+          const auto it = index.find(p.points[i]);
+          ASSERT_NE(it, index.end()) << "a piece's point is not a point of the whole box";
+          covered.insert(it->second);
+          for (const auto& [name, values] : p.data)
+            for (std::size_t c = 0; c < 3; ++c) mismatched += values[3 * i + c] != w.data.at(name)[3 * it->second + c];
+        }
+      }
+      EXPECT_EQ(mismatched, 0u);
+      EXPECT_EQ(covered.size(), w.points.size());
+      auto wc = w.centroids;
+      std::sort(wc.begin(), wc.end()), std::sort(centroids.begin(), centroids.end());
+      EXPECT_EQ(centroids, wc) << "the pieces' cells are not the whole box's, each once";
+    }
+    std::printf("%d ranks: surface and volume snapshot pieces equal the whole box's\n", g_size);
+    fs::remove_all(root);
+  }
 }
 
 int main(int argc, char** argv) {

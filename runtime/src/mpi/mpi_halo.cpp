@@ -93,6 +93,27 @@ double MpiHalo::max(double x) const {
   return s;
 }
 
+std::vector<std::vector<double>> MpiHalo::gather(const std::vector<double>& x, int root) const {
+  const int ranks = layout().ranks, n = int(x.size());
+  const bool is_root = layout().rank == root;
+  std::vector<int> counts(is_root ? std::size_t(ranks) : 0), offsets;
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_);
+  std::vector<double> all;
+  if (is_root) {
+    offsets.assign(std::size_t(ranks), 0);
+    for (int r = 1; r < ranks; ++r) offsets[std::size_t(r)] = offsets[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
+    all.resize(std::size_t(offsets.back() + counts.back()));
+  }
+  MPI_Gatherv(x.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, root, comm_);
+  std::vector<std::vector<double>> out;
+  if (is_root)
+    for (int r = 0; r < ranks; ++r) {
+      const auto* p = all.data() + offsets[std::size_t(r)];
+      out.emplace_back(p, p + counts[std::size_t(r)]);
+    }
+  return out;
+}
+
 void MpiHalo::scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
                    std::vector<std::uint64_t>& total) const {
   below.assign(mine.size(), 0), total.assign(mine.size(), 0);

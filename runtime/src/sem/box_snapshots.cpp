@@ -6,31 +6,79 @@
 
 namespace roadvib::sem {
 
-BoxSnapshots::BoxSnapshots(const ElasticBox& box, OutputDir& dir, Part part, int every_steps, std::string name)
+namespace {
+
+/// A piece's points and cells as one vector of doubles (node ids and cell types are exact in a double below
+/// 2^53): [points, cells, connectivity length, then per point xyz, per cell type, then the connectivity].
+std::vector<double> encode_piece(const std::vector<std::array<double, 3>>& points, const vtk::Cells& cells) {
+  std::vector<double> x{double(points.size()), double(cells.size()), double(cells.connectivity.size())};
+  for (const auto& p : points) x.insert(x.end(), p.begin(), p.end());
+  for (auto t : cells.types) x.push_back(double(t));
+  for (auto c : cells.connectivity) x.push_back(double(c));
+  return x;
+}
+
+std::pair<std::vector<std::array<double, 3>>, vtk::Cells> decode_piece(const std::vector<double>& x) {
+  const auto np = std::size_t(x[0]), nc = std::size_t(x[1]), nk = std::size_t(x[2]);
+  std::pair<std::vector<std::array<double, 3>>, vtk::Cells> piece;
+  std::size_t k = 3;
+  for (std::size_t i = 0; i < np; ++i, k += 3) piece.first.push_back({x[k], x[k + 1], x[k + 2]});
+  for (std::size_t i = 0; i < nc; ++i) piece.second.types.push_back(vtk::CellType(std::uint8_t(x[k++])));
+  for (std::size_t i = 0; i < nk; ++i) piece.second.connectivity.push_back(std::size_t(x[k++]));
+  return piece;
+}
+
+}  // namespace
+
+BoxSnapshots::BoxSnapshots(const ElasticBox& box, OutputDir* dir, Part part, int every_steps, std::string name)
     : box_(box), dir_(dir), every_(every_steps), name_(std::move(name)) {
   if (every_ <= 0) return;
+  const Halo* halo = box.halo();
+  if (halo) first_column_ = halo->layout().e_begin - halo->layout().local_e_begin;
   if (part == Part::surface)
     build_surface();
   else
     build_volume();
+  if (halo) {
+    auto all = halo->gather(encode_piece(points_, cells_), 0);
+    for (const auto& x : all) pieces_.push_back(decode_piece(x));
+  }
+}
+
+std::string BoxSnapshots::listed_file(std::size_t k) const {
+  return fmt::format("snapshots/{}_{:05d}.{}", name_, k, box_.halo() ? "pvtu" : "vtu");
+}
+
+std::string BoxSnapshots::piece_file(std::size_t k, int rank) const { return fmt::format("{}_{:05d}_p{}.vtu", name_, k, rank); }
+
+std::vector<std::string> BoxSnapshots::files_of(const std::string& file) const {
+  std::vector<std::string> out{file};
+  const Halo* halo = box_.halo();
+  if (!halo) return out;
+  for (std::size_t k = 0; k < series_.size(); ++k)
+    if (series_.entries()[k].second == file)
+      for (int r = 0; r < halo->layout().ranks; ++r) out.push_back("snapshots/" + piece_file(k, r));
+  return out;
 }
 
 void BoxSnapshots::build_volume() {
   const BoxGrid& g = box_.grid();
   const auto xs = node_coordinates(g.x_m, box_.gll()), ys = node_coordinates(g.y_m, box_.gll()),
              zs = node_coordinates(g.z_m, box_.gll());
-  const std::size_t nx = g.nxn(), ny = g.nyn(), nz = g.nzn();
+  const std::size_t nx = g.nxn(), ny = g.nyn(), nz = g.nzn(), i0 = first_column_ * std::size_t(g.order);
+  const std::size_t px = nx - i0;  // points along x (from node plane i0)
   for (std::size_t k = 0; k < nz; ++k)
     for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
+      for (std::size_t i = i0; i < nx; ++i) {
         nodes_.push_back(g.node(i, j, k));
         points_.push_back({xs[i], ys[j], zs[k]});
       }
+  auto point = [&](std::size_t i, std::size_t j, std::size_t k) { return (i - i0) + px * (j + ny * k); };
   for (std::size_t k = 0; k + 1 < nz; ++k)
     for (std::size_t j = 0; j + 1 < ny; ++j)
-      for (std::size_t i = 0; i + 1 < nx; ++i) {
-        const std::size_t a = g.node(i, j, k), b = g.node(i, j, k + 1);
-        cells_.add(vtk::CellType::hexahedron, {a, a + 1, a + 1 + nx, a + nx, b, b + 1, b + 1 + nx, b + nx});
+      for (std::size_t i = i0; i + 1 < nx; ++i) {
+        const std::size_t a = point(i, j, k), b = point(i, j, k + 1);
+        cells_.add(vtk::CellType::hexahedron, {a, a + 1, a + 1 + px, a + px, b, b + 1, b + 1 + px, b + px});
       }
 }
 
@@ -47,8 +95,9 @@ void BoxSnapshots::build_surface() {
           break;
         }
   std::vector<std::array<std::size_t, 4>> quads;  // grid nodes, counter-clockwise seen from outside
+  const std::size_t c0 = first_column_;  // on a slab, its owned columns only
   for (std::size_t j = 0; j + 1 < nyn; ++j)
-    for (std::size_t i = 0; i + 1 < nxn; ++i) {
+    for (std::size_t i = c0 * n; i + 1 < nxn; ++i) {
       const long k = top[i / n + nex * (j / n)];
       if (k < 0) continue;
       const auto kk = std::size_t(k);
@@ -68,12 +117,12 @@ void BoxSnapshots::build_surface() {
       }
   };
   for (std::size_t ey = 0; ey < ney; ++ey)
-    for (std::size_t ex = 0; ex + 1 < nex; ++ex) {  // plane x = x_m[ex + 1]; (s, k) = (y, z) has normal +x
+    for (std::size_t ex = c0 > 0 ? c0 - 1 : 0; ex + 1 < nex; ++ex) {  // plane x = x_m[ex + 1]; (s, k) = (y, z): normal +x
       const std::size_t a = level(ex, ey), b = level(ex + 1, ey), i = (ex + 1) * n;
       if (a != b) side(a, b, b < a, [&](std::size_t j, std::size_t k) { return g.node(i, j, k); }, ey * n);
     }
   for (std::size_t ey = 0; ey + 1 < ney; ++ey)
-    for (std::size_t ex = 0; ex < nex; ++ex) {  // plane y = y_m[ey + 1]; (s, k) = (x, z) has normal -y
+    for (std::size_t ex = c0; ex < nex; ++ex) {  // plane y = y_m[ey + 1]; (s, k) = (x, z) has normal -y
       const std::size_t a = level(ex, ey), b = level(ex, ey + 1), j = (ey + 1) * n;
       if (a != b) side(a, b, a < b, [&](std::size_t i, std::size_t k) { return g.node(i, j, k); }, ex * n);
     }
@@ -98,8 +147,28 @@ void BoxSnapshots::record(const ExplicitStepper& s) {
       data[0].values.push_back(u[i]);
       data[1].values.push_back(0.5 * (v0[i] + v1[i]));
     }
-  const std::string file = fmt::format("snapshots/{}_{:05d}.vtu", name_, series_.size());
-  vtk::write_vtu(dir_.file(file), points_, cells_, data);
+  const std::size_t k = series_.size();
+  const std::string file = listed_file(k);
+  if (const Halo* halo = box_.halo()) {
+    // Rank 0 writes every rank's piece: displacement then velocity of its points, gathered in one message.
+    std::vector<double> mine = data[0].values;
+    mine.insert(mine.end(), data[1].values.begin(), data[1].values.end());
+    const auto all = halo->gather(mine, 0);
+    if (dir_) {
+      std::vector<std::string> pieces;
+      for (std::size_t r = 0; r < all.size(); ++r) {
+        const auto& [points, cells] = pieces_[r];
+        const auto half = all[r].begin() + long(all[r].size() / 2);
+        const std::vector<vtk::DataArray> piece{{"displacement_m", 3, {all[r].begin(), half}},
+                                                {"velocity_m_s", 3, {half, all[r].end()}}};
+        pieces.push_back(piece_file(k, int(r)));
+        vtk::write_vtu(dir_->file("snapshots/" + pieces.back()), points, cells, piece);
+      }
+      vtk::write_pvtu(dir_->file(file), data, {}, pieces);
+    }
+  } else {
+    vtk::write_vtu(dir_->file(file), points_, cells_, data);
+  }
   series_.add(s.t() - s.dt(), file);
 }
 
@@ -110,7 +179,7 @@ void BoxSnapshots::resume(long calls, const std::vector<std::pair<double, std::s
 }
 
 void BoxSnapshots::finish() {
-  if (series_.size() > 0) series_.write(dir_.file(name_ + ".pvd"));
+  if (dir_ && series_.size() > 0) series_.write(dir_->file(name_ + ".pvd"));
 }
 
 }  // namespace roadvib::sem

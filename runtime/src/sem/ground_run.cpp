@@ -71,10 +71,12 @@ void write_checkpoint(const CheckpointPolicy& cp, LoopState& ls, std::size_t n_s
                       const ExplicitStepper* stepper, const ground::ReceiverRecorder& rec, const BoxSnapshots* snaps,
                       OutputDir* dir) {
   // Only the snapshots written since the last checkpoint are linked: the store keeps the earlier ones.
-  if (snaps) {
+  // Split over processes, rank 0 writes the snapshots and keeps them (the others have no output folder).
+  if (snaps && dir) {
     const auto& written = snaps->written();
     for (; ls.snapshots_kept < written.size(); ++ls.snapshots_kept)
-      link_or_copy(dir->file(written[ls.snapshots_kept].second), snapshot_store(cp.file) / written[ls.snapshots_kept].second);
+      for (const auto& file : snaps->files_of(written[ls.snapshots_kept].second))
+        link_or_copy(dir->file(file), snapshot_store(cp.file) / file);
   }
   CheckpointWriter w(cp.file);
   w.put(cp.key);
@@ -128,16 +130,17 @@ LoopState read_checkpoint(const CheckpointPolicy& cp, std::size_t n_steps, doubl
   r.verify();
   rec.restore(std::move(t), std::move(data));
   if (snaps) {
-    for (const auto& [tt, file] : written) {
-      const fs::path kept = snapshot_store(cp.file) / file;
-      std::error_code ec;
-      if (!fs::exists(kept, ec)) r.damaged("the snapshot it kept, " + kept.string() + ", is missing");
-      const fs::path staged = dir->file(file);
-      fs::remove(staged, ec);
-      link_or_copy(kept, staged);
-    }
-    ls.snapshots_kept = written.size();
     snaps->resume(calls, written);
+    for (const auto& [tt, listed] : written)
+      for (const auto& file : dir ? snaps->files_of(listed) : std::vector<std::string>{}) {
+        const fs::path kept = snapshot_store(cp.file) / file;
+        std::error_code ec;
+        if (!fs::exists(kept, ec)) r.damaged("the snapshot it kept, " + kept.string() + ", is missing");
+        const fs::path staged = dir->file(file);
+        fs::remove(staged, ec);
+        link_or_copy(kept, staged);
+      }
+    ls.snapshots_kept = written.size();
   }
   return ls;
 }
@@ -218,8 +221,7 @@ GroundRunResult run_ground_loaded(const GroundModel& model,
   if (halo) log << slab_report(*halo, box);
   log.flush();  // the stepping starts: a log that is a file shows how the model was set up
   std::optional<BoxSnapshots> snaps;
-  require(!halo || c.snapshot_every == 0, "snapshot_every", "a run split over processes writes no snapshots (give 0)");
-  if (dir && c.snapshot_every > 0) snaps.emplace(box, *dir, BoxSnapshots::Part::surface, c.snapshot_every, "surface");
+  if ((dir || halo) && c.snapshot_every > 0) snaps.emplace(box, dir, BoxSnapshots::Part::surface, c.snapshot_every, "surface");
   require(c.record_block >= 1, "record_block", "must be at least 1");
   const auto block = std::size_t(c.record_block);
   const CheckpointPolicy& cp = c.checkpoint;

@@ -1,6 +1,6 @@
 // VTK XML UnstructuredGrid snapshots (.vtu) and their time-series collection (.pvd) for ParaView.
 // Format: VTK User's Guide / "VTK File Formats" (kitware.github.io/vtk-examples/site/VTKFileFormats),
-// sections "Unstructured Grid" and "Parallel/Collection (.pvd)". Write through roadvib::OutputDir:
+// sections "Unstructured Grid", "Parallel File Formats" (.pvtu) and "Parallel/Collection (.pvd)". Write through roadvib::OutputDir:
 //   PvdSeries s;  write_vtu(dir.file("snapshots/surface_0001.vtu"), ...);  s.add(t_s, "snapshots/surface_0001.vtu");
 //   s.write(dir.file("surface.pvd"));  dir.commit();
 #pragma once
@@ -62,6 +62,12 @@ enum class Encoding { ascii, base64 };
 void write_vtu(const std::filesystem::path& path, std::span<const std::array<double, 3>> points_m,
                const Cells& cells, std::span<const DataArray> point_data,
                std::span<const DataArray> cell_data = {}, Encoding encoding = Encoding::base64);
+
+/// Writes a .pvtu file (VTK's "Parallel" unstructured grid): one grid split into pieces, each a .vtu written
+/// by write_vtu, named relative to the .pvtu's folder; the arrays' names and components (their values are
+/// not read) as every piece has them. ParaView shows the pieces as one grid.
+void write_pvtu(const std::filesystem::path& path, std::span<const DataArray> point_data,
+                std::span<const DataArray> cell_data, std::span<const std::string> pieces);
 
 /// A .pvd collection: one (time, file) entry per snapshot, file names relative to the .pvd.
 class PvdSeries {

@@ -46,6 +46,7 @@ class MpiHalo final : public sem::Halo {
   void sum_in_place(std::vector<double>& x) const override;
   void broadcast(std::vector<double>& x, int root) const override;
   double max(double x) const override;
+  std::vector<std::vector<double>> gather(const std::vector<double>& x, int root) const override;
   void scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
             std::vector<std::uint64_t>& total) const override;
 

@@ -118,6 +118,8 @@ class Halo {
   /// x of rank `root` on every rank (x has the same size on all). Collective.
   virtual void broadcast(std::vector<double>& x, int root) const = 0;
   virtual double max(double x) const = 0;
+  /// Every rank's x on rank `root`, in rank order (empty on the other ranks; sizes may differ). Collective.
+  virtual std::vector<std::vector<double>> gather(const std::vector<double>& x, int root) const = 0;
   /// Per entry: the sum over the ranks below this one (exclusive prefix), and over all ranks. Collective.
   virtual void scan(const std::vector<std::uint64_t>& mine, std::vector<std::uint64_t>& below,
                     std::vector<std::uint64_t>& total) const = 0;
