@@ -21,31 +21,16 @@
 // slabs along x, one per rank (runtime sem/slab_partition.hpp); the receivers equal the one-process run's to
 // rounding, rank 0 writes the outputs; each surface snapshot is a .pvtu over one .vtu piece per rank.
 // The stage itself (schema and run) is stages/ground.
-#include <cstdio>
-#include <optional>
-#include <string>
-
 #include "ground_stage.hpp"
+#include "process_ranks.hpp"
 #include "roadvib/common/program.hpp"
-#ifdef ROADVIB_HAS_MPI
-#include "roadvib/mpi/mpi_halo.hpp"
-#endif
 
 int main(int argc, char** argv) {
   using namespace roadvib;
-#ifdef ROADVIB_HAS_MPI
-  // MPI only under a parallel launcher; the ranks above 0 print nothing on stdout (rank 0 reports for all).
-  std::optional<mpi::Session> session;
-  if (mpi::launched_in_parallel()) session.emplace(argc, argv);
-  if (session && session->rank() > 0 && !std::freopen("/dev/null", "w", stdout)) return 1;
-#endif
+  stages::ProcessRanks ranks(argc, argv);  // MPI under mpirun (rank 0 reports for all)
   const int rc = stage_program<stages::GroundCase>("ground_response", "ground",
       "ground_response: the tyre forces of the vehicle step as moving pressures on a layered road over "
       "layered\nsoil (spectral elements, explicit); writes the free-field response at receivers every metre.",
       argc, argv, stages::ground_schema, stages::run_ground_stage);
-#ifdef ROADVIB_HAS_MPI
-  // A rank that failed stops the others (they would wait at the next exchange); its error is printed above.
-  if (session && session->size() > 1 && rc != 0) mpi::abort_all("ground_response stopped (exit code " + std::to_string(rc) + ")", rc);
-#endif
-  return rc;
+  return ranks.finish("ground_response", rc);
 }

@@ -23,6 +23,7 @@
 
 #include "case_cli.hpp"
 #include "pipeline_run.hpp"
+#include "process_ranks.hpp"
 #include "resolved_case.hpp"
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
@@ -126,6 +127,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sensitivity: the paper's sensitivity analysis (obstacle shape, speed) end to end, one pipeline run per\n"
                "scenario; writes ppv_vs_distance.csv/.png (Fig. 7) and summary.json. Settings as for validation."};
   CaseCli cli(app);
+  stages::ProcessRanks ranks(argc, argv);  // only to refuse a start under mpirun with several processes
   std::string only, sweep_text;
   app.add_option("--scenarios", only, "run only these scenarios (comma-separated names)");
   app.add_option("--sweep-kmh", sweep_text, "speeds of the sweep of the base obstacle, km/h, comma-separated (\"\": none)");
@@ -141,9 +143,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return command_line_exit(app, e);
+    return ranks.finish("sensitivity", command_line_exit(app, e));
   }
-  return guarded("sensitivity", [&] {
+  return ranks.finish("sensitivity", guarded("sensitivity", [&] {
+    // Several processes would each run every scenario into the same folders.
+    if (stages::ground_ranks() > 1)
+      throw InputError("mpirun -np", fmt::format("sensitivity runs on one process, not on {}: use --slurm DIR for a job array of one run per scenario, or run each scenario's validation under mpirun",
+                                                 stages::ground_ranks()));
     RunCase base = cli.load();
     if (base.has("vehicle.contact_forces_csv"))
       case_error(base, "vehicle.contact_forces_csv", "sensitivity runs the vehicle step of every scenario (validation only)");
@@ -352,5 +358,5 @@ int main(int argc, char** argv) {
     std::printf("total %.1f s (cpu %.1f s), peak memory %.0f MB. Wrote %s, ppv_vs_distance.png, summary.json, resolved_case.toml\n",
                 total_s, total_cpu, total_mb, dir->final_path("ppv_vs_distance.csv").c_str());
     return 0;
-  });
+  }));
 }

@@ -29,6 +29,7 @@
 
 #include "case_cli.hpp"
 #include "pipeline_run.hpp"
+#include "process_ranks.hpp"
 #include "registry.hpp"
 #include "resolved_case.hpp"
 #include "roadvib/common/csv.hpp"
@@ -194,6 +195,7 @@ int main(int argc, char** argv) {
                "guideline. Writes ppv_vs_distance_speed.csv, setback.csv/.png and summary.json. Settings as for\n"
                "validation."};
   CaseCli cli(app);
+  stages::ProcessRanks ranks(argc, argv);  // only to refuse a start under mpirun with several processes
   std::string vehicles_text = kDefaultVehicles, speeds_text = kDefaultSpeeds;
   app.add_option("--vehicles", vehicles_text,
                  std::string("vehicle models, comma-separated (truck_over_bump --list-models; default ") +
@@ -203,9 +205,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return command_line_exit(app, e);
+    return ranks.finish("setback_sweep", command_line_exit(app, e));
   }
-  return guarded("setback_sweep", [&] {
+  return ranks.finish("setback_sweep", guarded("setback_sweep", [&] {
+    // Several processes would each run every scenario into the same folders.
+    if (stages::ground_ranks() > 1)
+      throw InputError("mpirun -np", fmt::format("setback_sweep runs on one process, not on {}: run it on one process, or each scenario's validation under mpirun",
+                                                 stages::ground_ranks()));
     RunCase base = cli.load();
     if (base.has("vehicle.contact_forces_csv"))
       case_error(base, "vehicle.contact_forces_csv",
@@ -435,5 +441,5 @@ int main(int argc, char** argv) {
                 "summary.json\n",
                 total_s, total_cpu, total_mb, dir->final_path("setback.csv").c_str());
     return 0;
-  });
+  }));
 }

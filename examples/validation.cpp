@@ -26,6 +26,7 @@
 
 #include "case_cli.hpp"
 #include "pipeline_run.hpp"
+#include "process_ranks.hpp"
 #include "resolved_case.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/program.hpp"
@@ -38,15 +39,27 @@ int main(int argc, char** argv) {
   CLI::App app{"validation: the paper's validation case end to end (vehicle step -> ground step -> post-processing).\n"
                "Settings: a whole-run case file (--case, examples/cases/validation.toml) and/or the options below."};
   CaseCli cli(app);
+  stages::ProcessRanks ranks(argc, argv);  // MPI under mpirun: the ground stage split over the ranks
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return command_line_exit(app, e);
+    return ranks.finish("validation", command_line_exit(app, e));
   }
-  return guarded("validation", [&] {
+  return ranks.finish("validation", guarded("validation", [&] {
     RunCase rc = cli.load();
     rc.set_default("ground.fmax_hz", 15.0);  // the quick default (ground_response's own default is the paper's 50 Hz)
-    rc.set_default("ground.method", std::string("green"));  // Green's functions of the wheel tracks (--direct: moving load)
+    // Green's functions of the wheel tracks (--direct: moving load); over MPI ranks the moving-load run, which
+    // the ranks share (the Green's-function route runs on one process).
+    const int n_ranks = stages::ground_ranks();
+    rc.set_default("ground.method", std::string(n_ranks > 1 ? "direct" : "green"));
+    if (n_ranks > 1 && rc.text("ground.method") == "green")
+      throw InputError("ground.method", fmt::format("{}: the Green's-function route runs on one process, not on {} "
+                                                    "(mpirun -np): set \"direct\", or start validation without mpirun",
+                                                    rc.origin("ground.method"), n_ranks));
+    if (n_ranks > 1)
+      std::printf("validation: %d MPI ranks: the ground step is the moving-load run, split into slabs along x; "
+                  "rank 0 runs the vehicle step and the post-processing and writes every file\n",
+                  n_ranks);
     if (rc.sensitivity.scenarios || rc.sensitivity.sweep_speeds_km_h)
       std::printf("validation: the case's [sensitivity] section is read by sensitivity only\n");
     if (cli.dry_run) {
@@ -54,6 +67,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     check_case(rc);  // before anything is written
+    if (stages::ground_rank() > 0) return run_pipeline_ground_share(rc), 0;
     auto dir = open_output(rc);
     const StageDirs dirs = stage_dirs(*dir);
     const double fmax = std::stod(rc.text("ground.fmax_hz"));
@@ -113,5 +127,5 @@ int main(int argc, char** argv) {
                        : "ground step by the Green's functions of the wheel tracks (--direct for the moving-load run and "
                          "its ParaView snapshots ground/surface.pvd)");
     return 0;
-  });
+  }));
 }

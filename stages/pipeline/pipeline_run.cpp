@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "process_ranks.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/interrupt.hpp"
 #include "roadvib/post/din4150.hpp"
@@ -120,7 +121,12 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
     std::fflush(stdout);
     res.stages.push_back(r);
   };
+  // Over MPI ranks, the others step their slabs of the ground stage (run_pipeline_ground_share): they take
+  // the stage folders and read the vehicle stage's forces once it is written.
+  const bool ranks = stages::ground_ranks() > 1;
+  if (ranks) (void)stages::broadcast_text(dirs.vehicle.string() + "\n" + dirs.ground.string() + "\n" + dirs.post.string());
   if (c.run_vehicle) stage("truck_over_bump", Stage::vehicle, [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
+  if (ranks && c.run_vehicle) stages::ranks_barrier();
   try {
     stage("ground_response", Stage::ground, [&] { stages::run_ground_stage(c.ground); });
   } catch (const Interrupted&) {
@@ -195,6 +201,19 @@ fs::path absolute_folder(const fs::path& p) {
   return a;
 }
 }  // namespace
+
+void run_pipeline_ground_share(const RunCase& rc) {
+  std::istringstream folders(stages::broadcast_text(""));
+  StageDirs dirs;
+  for (fs::path* p : {&dirs.vehicle, &dirs.ground, &dirs.post}) {
+    std::string line;
+    std::getline(folders, line);
+    *p = line;
+  }
+  const auto cases = stage_cases(rc, dirs);
+  if (cases->run_vehicle) stages::ranks_barrier();  // rank 0's vehicle stage is written
+  stages::run_ground_stage(cases->ground);
+}
 
 StageDirs stage_dirs(OutputDir& dir, const std::string& sub) {
   return {absolute_folder(dir.file(sub + "vehicle")), absolute_folder(dir.file(sub + "ground")),

@@ -41,6 +41,11 @@ struct PipelineResult {
 PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const std::filesystem::path& log,
                             const std::string& label);
 
+/// On a ground stage split over MPI ranks (mpirun -np N validation ...), what the ranks above 0 do of rank
+/// 0's run_pipeline: take its stage folders, wait for its vehicle stage, step their slabs of its ground
+/// stage (rank 0 writes every file; run_pipeline announces the folders and waits with them).
+void run_pipeline_ground_share(const RunCase& rc);
+
 /// The output directory output.dir (staged: nothing is half-written). An unwritable one is an InputError
 /// naming output.dir with the case file's line (or --out).
 std::unique_ptr<OutputDir> open_output(const RunCase& rc);

@@ -20,3 +20,9 @@ add_test(NAME MpiGroundResponse.TwoRanksEqualOneProcess
                  ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/ground_response_ranks)
 set_tests_properties(MpiGroundResponse.TwoRanksEqualOneProcess PROPERTIES TIMEOUT 600 LABELS mpi PROCESSORS 2
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ROADVIB_GREEN_CACHE=${PROJECT_BINARY_DIR}/test-green-cache")
+# The whole-run case (validation) under mpirun against one process; refusals of what runs on one process only.
+add_test(NAME MpiValidation.TwoRanksEqualOneProcess
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation_ranks.sh $<TARGET_FILE_DIR:validation>
+                 ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/validation_ranks)
+set_tests_properties(MpiValidation.TwoRanksEqualOneProcess PROPERTIES TIMEOUT 600 LABELS mpi PROCESSORS 2
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ROADVIB_GREEN_CACHE=${PROJECT_BINARY_DIR}/test-green-cache")
