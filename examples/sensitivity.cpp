@@ -146,10 +146,8 @@ int main(int argc, char** argv) {
     return ranks.finish("sensitivity", command_line_exit(app, e));
   }
   return ranks.finish("sensitivity", guarded("sensitivity", [&] {
-    // Several processes would each run every scenario into the same folders.
-    if (stages::ground_ranks() > 1)
-      throw InputError("mpirun -np", fmt::format("sensitivity runs on one process, not on {}: use --slurm DIR for a job array of one run per scenario, or run each scenario's validation under mpirun",
-                                                 stages::ground_ranks()));
+    stages::require_one_process("sensitivity", "use --slurm DIR for a job array of one run per scenario, or run each "
+                                               "scenario's validation under mpirun");
     RunCase base = cli.load();
     if (base.has("vehicle.contact_forces_csv"))
       case_error(base, "vehicle.contact_forces_csv", "sensitivity runs the vehicle step of every scenario (validation only)");

@@ -208,10 +208,7 @@ int main(int argc, char** argv) {
     return ranks.finish("setback_sweep", command_line_exit(app, e));
   }
   return ranks.finish("setback_sweep", guarded("setback_sweep", [&] {
-    // Several processes would each run every scenario into the same folders.
-    if (stages::ground_ranks() > 1)
-      throw InputError("mpirun -np", fmt::format("setback_sweep runs on one process, not on {}: run it on one process, or each scenario's validation under mpirun",
-                                                 stages::ground_ranks()));
+    stages::require_one_process("setback_sweep", "run it on one process, or each scenario's validation under mpirun");
     RunCase base = cli.load();
     if (base.has("vehicle.contact_forces_csv"))
       case_error(base, "vehicle.contact_forces_csv",

@@ -52,10 +52,6 @@ int main(int argc, char** argv) {
     // the ranks share (the Green's-function route runs on one process).
     const int n_ranks = stages::ground_ranks();
     rc.set_default("ground.method", std::string(n_ranks > 1 ? "direct" : "green"));
-    if (n_ranks > 1 && rc.text("ground.method") == "green")
-      throw InputError("ground.method", fmt::format("{}: the Green's-function route runs on one process, not on {} "
-                                                    "(mpirun -np): set \"direct\", or start validation without mpirun",
-                                                    rc.origin("ground.method"), n_ranks));
     if (n_ranks > 1)
       std::printf("validation: %d MPI ranks: the ground step is the moving-load run, split into slabs along x; "
                   "rank 0 runs the vehicle step and the post-processing and writes every file\n",

@@ -5,6 +5,7 @@
 
 #include "ground_checkpoint.hpp"
 #include "plausibility.hpp"
+#include "process_ranks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -114,6 +115,10 @@ void check_ground_case(const GroundCase& c) {
   require(c.method == "direct" || c.method == "green", "--method",
           "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
           "tracks), got '" + c.method + "'");
+  require(c.method != "green" || ground_ranks() == 1, "--method",
+          fmt::format("the Green's-function route runs on one process, not on {} (mpirun -np): use the moving-load run "
+                      "(--method direct; in a whole-run case --direct or method = \"direct\"), or start it without mpirun",
+                      ground_ranks()));
   require(!c.forces.empty(), "--forces", "a contact_forces.csv of the vehicle step is required");
   require(!c.out.empty(), "--out", "an output directory is required");
   require(c.mesh.empty(), "--mesh",

@@ -148,10 +148,6 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
 void run_ground_stage(const GroundCase& c) {
   const std::filesystem::path checkpoints = checkpoint_folder(c);
   const GroundSetup s = prepare_ground(c);
-  require(c.method != "green" || ground_ranks() == 1, "--method",
-          fmt::format("the Green's-function route runs on one process, not on {} (mpirun -np): use --method direct, or "
-                      "start it without mpirun",
-                      ground_ranks()));
   try {
     if (c.method == "green")
       run_green_route(c, s, checkpoints);

@@ -2,8 +2,11 @@
 #include "process_ranks.hpp"
 
 #include <cstdio>
+#include <fmt/format.h>
 #include <optional>
 #include <stdexcept>
+
+#include "roadvib/common/error.hpp"
 
 #ifdef ROADVIB_HAS_MPI
 #include "roadvib/mpi/mpi_halo.hpp"
@@ -18,7 +21,6 @@ sem::HaloFactory ground_halo_factory() {
   if (ground_ranks() == 1) return nullptr;
   return [](const sem::BoxGrid& whole) { return std::make_shared<mpi::MpiHalo>(MPI_COMM_WORLD, whole); };
 }
-bool launched_in_parallel() { return mpi::launched_in_parallel(); }
 void ranks_barrier() {
   if (ground_ranks() > 1) MPI_Barrier(MPI_COMM_WORLD);
 }
@@ -51,7 +53,6 @@ int ProcessRanks::finish(const std::string& program, int rc) {
 int ground_rank() { return 0; }
 int ground_ranks() { return 1; }
 sem::HaloFactory ground_halo_factory() { return nullptr; }
-bool launched_in_parallel() { return false; }
 void ranks_barrier() {}
 std::string broadcast_text(const std::string& text) { return text; }
 
@@ -59,6 +60,11 @@ struct ProcessRanks::Session {};
 ProcessRanks::ProcessRanks(int&, char**&) : session_(std::make_unique<Session>()) {}
 int ProcessRanks::finish(const std::string&, int rc) { return rc; }
 #endif
+
+void require_one_process(const std::string& program, const std::string& instead) {
+  if (ground_ranks() > 1)
+    throw InputError("mpirun -np", fmt::format("{} runs on one process, not on {}: {}", program, ground_ranks(), instead));
+}
 
 ProcessRanks::~ProcessRanks() = default;
 

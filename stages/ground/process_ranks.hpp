@@ -15,8 +15,9 @@ int ground_ranks();  ///< the number of processes (1 without MPI or without a pa
 /// The slabs' exchange for sem::build_ground_model: null on one process.
 sem::HaloFactory ground_halo_factory();
 
-/// Whether a parallel launcher (mpirun, srun) started this process, known without starting MPI.
-bool launched_in_parallel();
+/// InputError("mpirun -np") when there are several processes, for a program that runs on one (each process
+/// would run all of it into the same folders); `instead` says what to use.
+void require_one_process(const std::string& program, const std::string& instead);
 /// Returns when every rank has called it (at once on one process).
 void ranks_barrier();
 /// Rank 0's text on every rank (returns `text` on one process).

@@ -285,7 +285,8 @@ TEST(MpiSlabs, SnapshotPiecesMakeTheWholeBoxSnapshot) {
       ss.record(b), sv.record(b);
     }
     EXPECT_EQ(ss.written().back().second, "snapshots/surface_00002.pvtu");
-    EXPECT_EQ(ss.files_of(ss.written().back().second).size(), std::size_t(g_size) + 1);
+    EXPECT_EQ(ss.files(2).front(), ss.written().back().second);
+    EXPECT_EQ(ss.files(2).size(), std::size_t(g_size) + 1);
     if (writer) {
       ws->finish(), wv->finish(), ss.finish(), sv.finish();
       whole_dir->commit(), slab_dir->commit();

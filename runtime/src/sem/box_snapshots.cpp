@@ -51,13 +51,10 @@ std::string BoxSnapshots::listed_file(std::size_t k) const {
 
 std::string BoxSnapshots::piece_file(std::size_t k, int rank) const { return fmt::format("{}_{:05d}_p{}.vtu", name_, k, rank); }
 
-std::vector<std::string> BoxSnapshots::files_of(const std::string& file) const {
-  std::vector<std::string> out{file};
-  const Halo* halo = box_.halo();
-  if (!halo) return out;
-  for (std::size_t k = 0; k < series_.size(); ++k)
-    if (series_.entries()[k].second == file)
-      for (int r = 0; r < halo->layout().ranks; ++r) out.push_back("snapshots/" + piece_file(k, r));
+std::vector<std::string> BoxSnapshots::files(std::size_t k) const {
+  std::vector<std::string> out{listed_file(k)};
+  if (const Halo* halo = box_.halo())
+    for (int r = 0; r < halo->layout().ranks; ++r) out.push_back("snapshots/" + piece_file(k, r));
   return out;
 }
 

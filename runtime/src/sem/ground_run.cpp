@@ -75,7 +75,7 @@ void write_checkpoint(const CheckpointPolicy& cp, LoopState& ls, std::size_t n_s
   if (snaps && dir) {
     const auto& written = snaps->written();
     for (; ls.snapshots_kept < written.size(); ++ls.snapshots_kept)
-      for (const auto& file : snaps->files_of(written[ls.snapshots_kept].second))
+      for (const auto& file : snaps->files(ls.snapshots_kept))
         link_or_copy(dir->file(file), snapshot_store(cp.file) / file);
   }
   CheckpointWriter w(cp.file);
@@ -131,8 +131,8 @@ LoopState read_checkpoint(const CheckpointPolicy& cp, std::size_t n_steps, doubl
   rec.restore(std::move(t), std::move(data));
   if (snaps) {
     snaps->resume(calls, written);
-    for (const auto& [tt, listed] : written)
-      for (const auto& file : dir ? snaps->files_of(listed) : std::vector<std::string>{}) {
+    for (std::size_t k = 0; dir && k < written.size(); ++k)  // split over processes: rank 0 keeps them
+      for (const auto& file : snaps->files(k)) {
         const fs::path kept = snapshot_store(cp.file) / file;
         std::error_code ec;
         if (!fs::exists(kept, ec)) r.damaged("the snapshot it kept, " + kept.string() + ", is missing");

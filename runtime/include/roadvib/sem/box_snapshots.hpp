@@ -42,8 +42,8 @@ class BoxSnapshots {
   /// The snapshots written so far (time, file relative to the output folder: the .vtu, or on a split box
   /// the .pvtu) and the calls to record(); the same on every rank.
   const std::vector<std::pair<double, std::string>>& written() const { return series_.entries(); }
-  /// Every file of the snapshot listed as `file` in written(): itself, and on a split box its pieces.
-  std::vector<std::string> files_of(const std::string& file) const;
+  /// Every file of snapshot k of written(): the listed one, and on a split box its pieces.
+  std::vector<std::string> files(std::size_t k) const;
   long calls() const { return calls_; }
   /// Continues a series whose files (`written`, already in the output folder) a checkpoint kept.
   void resume(long calls, const std::vector<std::pair<double, std::string>>& written);
