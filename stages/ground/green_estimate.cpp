@@ -19,13 +19,13 @@ std::size_t green_run_steps(double dt_s, std::size_t k, double half_length_s, do
 }
 
 Estimate green_estimate(const std::vector<double>& x_edges_m, int order, double dt_s, std::size_t k,
-                        double half_length_s, double duration_s, const std::vector<double>& track_y_m, std::size_t runs,
+                        double half_length_s, double duration_s, const std::vector<green::TrackPlace>& tracks, std::size_t runs,
                         const sem::WheelForces& forces, const green::ConvolutionCase& cc, std::size_t n_receivers,
                         std::size_t n_samples) {
   Estimate e;
   const std::size_t n_x = (x_edges_m.size() - 1) * std::size_t(order) + 1;
   const double track_bytes = double(n_x * n_receivers * green::kGreenComponents * n_samples) * sizeof(float);
-  const std::size_t n_tracks = track_y_m.size();
+  const std::size_t n_tracks = tracks.size();
   constexpr double MB = 1024.0 * 1024.0;
   e.add_memory("functions", double(n_tracks) * track_bytes / MB);
   // Reading or writing a cache file: the HDF5 library's own memory.
@@ -36,7 +36,7 @@ Estimate green_estimate(const std::vector<double>& x_edges_m, int order, double 
                                2.0 * double(n_tracks * n_x) * n_freq * 16) / MB);
   if (n_tracks > runs) e.add_time("cache read", double(n_tracks - runs) * track_bytes / kCacheBytesPerSecond);
   if (runs > 0) e.add_time("cache write", double(runs) * track_bytes / kCacheBytesPerSecond);
-  e.add_time("convolution", green::convolution_seconds(x_edges_m, order, dt_s, k, half_length_s, duration_s, track_y_m,
+  e.add_time("convolution", green::convolution_seconds(x_edges_m, order, dt_s, k, half_length_s, duration_s, tracks,
                                                        forces, cc, n_receivers));
   return e;
 }

@@ -15,12 +15,12 @@ namespace roadvib::stages {
 /// half_length_s before its centre, to duration_s after it.
 std::size_t green_run_steps(double dt_s, std::size_t k, double half_length_s, double duration_s);
 
-/// The parts "functions" (memory: every track's stored series, floats), "cache read" (the tracks cached,
+/// The parts "functions" (memory: every entry's stored series, floats), "cache read" (the tracks cached,
 /// all but `runs`), "cache write" (the `runs` computed) and "convolution" (green::convolution_seconds) for
-/// the tracks at `track_y_m`, each with `n_receivers` receivers on the grid `x_edges_m` of order `order`,
+/// the entries `tracks` (single or paired), each with `n_receivers` receivers on the grid `x_edges_m` of order `order`,
 /// sampled every k steps of dt_s over duration_s after the pulse's centre; `n_samples` recorded per run.
 Estimate green_estimate(const std::vector<double>& x_edges_m, int order, double dt_s, std::size_t k,
-                        double half_length_s, double duration_s, const std::vector<double>& track_y_m, std::size_t runs,
+                        double half_length_s, double duration_s, const std::vector<green::TrackPlace>& tracks, std::size_t runs,
                         const sem::WheelForces& forces, const green::ConvolutionCase& cc, std::size_t n_receivers,
                         std::size_t n_samples);
 

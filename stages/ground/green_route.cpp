@@ -12,6 +12,7 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
@@ -30,10 +31,10 @@ namespace {
 
 constexpr double kTrackTolerance_m = 1e-3;
 
-/// The key text of one track: every input its functions depend on, one "name = value" per line; the
-/// track's own line last (so that the other tracks of the same ground differ in that line only).
+/// The key text of one entry: every input its functions depend on, one "name = value" per line; the
+/// track's own lines last (so that the other entries of the same ground differ in those lines only).
 std::string key_text(const GroundCase& c, const GroundSetup& s, const sem::GroundModelSpec& ms, bool springs,
-                     const green::PulseSpec& pulse, double track_y) {
+                     const green::PulseSpec& pulse, const green::TrackPlace& place) {
   auto num = [](double v) { return fmt::format("{:.17g}", v); };
   std::string receivers;
   for (double d : s.distances_m) {
@@ -60,32 +61,42 @@ std::string key_text(const GroundCase& c, const GroundSetup& s, const sem::Groun
   k += std::string("viscous_springs = ") + (springs ? "1" : "0") + "\n";
   k += "receivers_m = " + receivers + "\nreceiver_output_dt_s = " + num(c.output_dt) + "\n";
   k += "pulse = " + num(pulse.f_pass_hz) + " " + num(pulse.f_stop_hz) + " " + num(pulse.ripple) + "\n";
-  k += "track_y_m = " + num(track_y) + "\n";
+  k += "track_y_m = " + num(place.y_m) + "\n";
+  if (place.paired()) k += "twin_track_y_m = " + num(place.twin_y_m) + "\n";
   return k;
 }
 
-/// The key without its track line (the ground the tracks share).
-std::string ground_part(const std::string& key) { return key.substr(0, key.rfind("track_y_m = ")); }
+/// The key without its track lines (the ground the entries share).
+std::string ground_part(const std::string& key) { return key.substr(0, key.rfind("\ntrack_y_m = ") + 1); }
 
-/// The tracks of this ground already in the cache folder, "y = -1, 1 m" (none: "none").
+/// "y = 1 m" or, for a paired entry, "y = -1 and 1 m (loaded together)".
+std::string place_text(const green::TrackPlace& p) {
+  return p.paired() ? fmt::format("y = {:g} and {:g} m (loaded together)", p.y_m, p.twin_y_m) : fmt::format("y = {:g} m", p.y_m);
+}
+
+/// The entries of this ground already in the cache folder, "y = -1, 1, -1 & 1 m" (none: "none").
 std::string tracks_in_cache(const fs::path& dir, const std::string& key) {
-  std::vector<double> ys;
+  std::vector<std::pair<double, double>> ys;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const auto name = e.path().filename().string();
     if (name.rfind("green-", 0) != 0 || e.path().extension() != ".h5") continue;
     try {
       const auto h = green::read_track_green_header(e.path());
-      if (ground_part(h.key_text) == ground_part(key) && green::key_hash(h.key_text) == h.key_hash) ys.push_back(h.track_y_m);
+      if (ground_part(h.key_text) == ground_part(key) && green::key_hash(h.key_text) == h.key_hash)
+        ys.emplace_back(h.track_y_m, h.twin_track_y_m);
     } catch (const InputError&) {
     }
   }
-  std::sort(ys.begin(), ys.end());
+  auto order = [](const std::pair<double, double>& p) {
+    return std::make_tuple(p.first, std::isnan(p.second) ? 0 : 1, std::isnan(p.second) ? 0.0 : p.second);
+  };
+  std::sort(ys.begin(), ys.end(), [&](const auto& a, const auto& b) { return order(a) < order(b); });
   if (ys.empty()) return "none";
   std::string out;
-  for (double y : ys) {
+  for (const auto& [y, twin] : ys) {
     out += out.empty() ? "y = " : ", ";
-    out += fmt::format("{:g}", y);
+    out += std::isnan(twin) ? fmt::format("{:g}", y) : fmt::format("{:g} & {:g}", y, twin);
   }
   return out + " m";
 }
@@ -136,25 +147,38 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   // The cache: what is there, what must be computed; refusals before anything is written.
   const fs::path cache = c.green_cache.empty() ? green::default_cache_dir() : fs::path(c.green_cache);
   struct Entry {
-    double y;
+    green::TrackPlace place;
     std::string key;
     green::CacheLookup lookup;
     bool compute = false;
   };
-  std::vector<Entry> entries;
-  for (double y : tracks) {
-    Entry e{y, key_text(c, s, ms, springs, pulse, y), {}, false};
+  auto entry = [&](const green::TrackPlace& place) {
+    Entry e{place, key_text(c, s, ms, springs, pulse, place), {}, false};
     e.lookup = green::look_up(cache, e.key, needed, duration);
     e.compute = c.green_compute == "always" || e.lookup.state != green::CacheLookup::State::hit;
+    return e;
+  };
+  // The wheels of a per-axle file run in pairs with equal forces (each half its axle's): one impulse run
+  // with both tracks loaded serves them, unless the two tracks are already stored one by one.
+  std::vector<Entry> entries;
+  if (!forces.per_wheel && tracks.size() == 2) {
+    Entry pair = entry({tracks[0], tracks[1]});
+    Entry lower = entry({tracks[0]}), upper = entry({tracks[1]});
+    if (pair.compute && !lower.compute && !upper.compute)
+      entries = {std::move(lower), std::move(upper)};
+    else
+      entries = {std::move(pair)};
+  } else {
+    for (double y : tracks) entries.push_back(entry({y}));
+  }
+  for (const auto& e : entries)
     if (e.compute && c.green_compute == "never")
       throw InputError("--green-compute",
-                       fmt::format("never: the Green's functions of the track y = {:g} m are not usable in {} ({}; tracks "
+                       fmt::format("never: the Green's functions of the track{} {} are not usable in {} ({}; tracks "
                                    "of this ground there: {}): compute them (--green-compute missing)",
-                                   y, cache.string(),
+                                   e.place.paired() ? "s" : "", place_text(e.place), cache.string(),
                                    e.lookup.state == green::CacheLookup::State::missing ? "no entry" : e.lookup.reason,
                                    tracks_in_cache(cache, e.key)));
-    entries.push_back(std::move(e));
-  }
   const double dt = steps.dt_s;
   const auto k = std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt > 0 ? c.output_dt / dt : 1.0)));
   const auto& xe = model.box.grid().x_m;
@@ -168,14 +192,17 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
               "shared/reference/validation-case.md unless set (not measured)\n");
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; Green's functions of %zu "
-              "track%s (cache %s): impulse box x %.1f..%.1f, y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
+              "track%s in %zu entr%s (cache %s): impulse box x %.1f..%.1f, y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
               sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), s.t0_s, s.t0_s + s.duration_s, s.x_lo_m,
-              s.x_hi_m, tracks.size(), tracks.size() == 1 ? "" : "s", cache.string().c_str(), ms.x_min_m, ms.x_max_m,
+              s.x_hi_m, tracks.size(), tracks.size() == 1 ? "" : "s", entries.size(), entries.size() == 1 ? "y" : "ies",
+              cache.string().c_str(), ms.x_min_m, ms.x_max_m,
               ms.y_min_m, ms.y_max_m, ms.depth_m, layer);
   // The estimate: the impulse runs still to compute, the stored functions, the cache and the convolution.
   const auto runs = std::size_t(std::count_if(entries.begin(), entries.end(), [](const Entry& e) { return e.compute; }));
   const std::vector<double> x_edges(xe.begin() + std::ptrdiff_t(i0), xe.begin() + std::ptrdiff_t(i1) + 1);
-  const Estimate extra = green_estimate(x_edges, c.order, dt, k, pulse.half_length_s, duration, tracks, runs, forces, cc,
+  std::vector<green::TrackPlace> places;
+  for (const auto& e : entries) places.push_back(e.place);
+  const Estimate extra = green_estimate(x_edges, c.order, dt, k, pulse.half_length_s, duration, places, runs, forces, cc,
                                         s.distances_m.size(), n_samples);
   const auto report = report_model(c, s, model, steps, n_samples, n_x * s.distances_m.size(), runs,
                                    green_run_steps(dt, k, pulse.half_length_s, duration), extra);
@@ -192,15 +219,17 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
       std::printf("cache: %s is too small (%s); it is recomputed\n", e.lookup.file.string().c_str(), e.lookup.reason.c_str());
     if (!e.compute) {
       stored.push_back(green::read_track_green(e.lookup.file));
-      std::printf("Green's functions of the track y = %g m: cached (%s)\n", e.y, e.lookup.file.string().c_str());
+      std::printf("Green's functions of the track%s %s: cached (%s)\n", e.place.paired() ? "s" : "",
+                  place_text(e.place).c_str(), e.lookup.file.string().c_str());
     } else {
       green::TrackGreenRun run;
-      run.track_y_m = e.y, run.patch_length_m = c.patch_l, run.patch_width_m = c.patch_w;
+      run.track_y_m = e.place.y_m, run.twin_track_y_m = e.place.twin_y_m, run.patch_length_m = c.patch_l, run.patch_width_m = c.patch_w;
       run.receiver_distance_m = s.distances_m, run.x_max_m = x_max, run.duration_s = duration, run.pulse = pulse;
       run.output_dt_s = c.output_dt > 0 ? c.output_dt : dt, run.fmax_hz = c.fmax;
       run.run.steps = steps, run.run.dt_s = dt, run.run.local_time_stepping = c.lts;
       run.run.damping_cutoff_hz = s.damping_cutoff_hz;
-      run.run.label = fmt::format("green: track y = {:g} m", e.y);
+      run.run.label = e.place.paired() ? fmt::format("green: tracks y = {:g}, {:g} m", e.place.y_m, e.place.twin_y_m)
+                                       : fmt::format("green: track y = {:g} m", e.place.y_m);
       run.run.checkpoint = track_checkpoint(c, checkpoints, e.key,
                                             fmt::format("x_max_m = {:.17g}\nduration_s = {:.17g}\n", x_max, duration));
       std::fflush(stdout);
@@ -213,8 +242,10 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
     }
     const double secs = sw.seconds();
     green_s += secs;
-    jt.push_back({{"y_m", e.y}, {"file", e.lookup.file.string()}, {"hash", green::key_hash(e.key)}, {"computed", e.compute},
-                  {"seconds", secs}});
+    nlohmann::json t = {{"y_m", e.place.y_m}, {"file", e.lookup.file.string()}, {"hash", green::key_hash(e.key)},
+                        {"computed", e.compute}, {"seconds", secs}};
+    if (e.place.paired()) t["twin_y_m"] = e.place.twin_y_m;
+    jt.push_back(std::move(t));
   }
   const double above = green::force_energy_above(forces, cc, pulse.f_stop_hz);
   std::printf("forces: %.3g %% of the dynamic force's energy lies above the pulse's stop band %g Hz (left out)\n",

@@ -29,6 +29,19 @@ inline fs::path green_work_dir() {
   return d;
 }
 
+/// The front axle's x and axle a's dynamic force at time t (see write_two_axle_forces).
+struct TwoAxleVehicle {
+  double v_m_s, x_front0_m;
+  double x(int a, double t) const { return x_front0_m - 4.0 * a + v_m_s * t; }
+  double dynamic(int a, double t) const {
+    const double xa = x(a, t);
+    if (v_m_s <= 0 || xa <= 0) return 0;
+    const double s = xa / v_m_s;  // time since the axle crossed x = 0
+    return (a ? 20e3 : 12e3) * std::exp(-4 * s) * (std::sin(2 * M_PI * 3 * s) + 0.4 * std::sin(2 * M_PI * 7 * s));
+  }
+  static constexpr double kStatic[2] = {50e3, 80e3};
+};
+
 /// Two axles 4 m apart (static 50 and 80 kN), front axle at x = -12 m + v t, sampled every ms over
 /// `length_s`; each axle's dynamic force rings after it crosses x = 0 (none while v = 0: a standing load
 /// switched on by the ground stage's ramp).
@@ -36,19 +49,38 @@ inline fs::path write_two_axle_forces(const std::string& name, double v_m_s, dou
   const fs::path p = green_work_dir() / name;
   std::ofstream f(p);
   f << "t_s,x_axle1_m,F_static_axle1_N,F_dynamic_axle1_N,F_axle1_N,x_axle2_m,F_static_axle2_N,F_dynamic_axle2_N,F_axle2_N\n";
-  const double stat[2] = {50e3, 80e3};
+  const TwoAxleVehicle veh{v_m_s, x_front0_m};
   for (int i = 0; i * 1e-3 <= length_s + 1e-12; ++i) {
     const double t = 1e-3 * i;
     f << fmt::format("{:.17g}", t);
     for (int a = 0; a < 2; ++a) {
-      const double x = x_front0_m - 4.0 * a + v_m_s * t;
-      double dyn = 0;
-      if (v_m_s > 0 && x > 0) {
-        const double s = x / v_m_s;  // time since the axle crossed x = 0
-        dyn = (a ? 20e3 : 12e3) * std::exp(-4 * s) * (std::sin(2 * M_PI * 3 * s) + 0.4 * std::sin(2 * M_PI * 7 * s));
-      }
-      f << fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g}", x, stat[a], dyn, stat[a] + dyn);
+      const double dyn = veh.dynamic(a, t), stat = TwoAxleVehicle::kStatic[a];
+      f << fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g}", veh.x(a, t), stat, dyn, stat + dyn);
     }
+    f << "\n";
+  }
+  return p;
+}
+
+/// The same vehicle as a per-wheel file: each axle's wheels at y = -1 and 1 m (track 2 m), each with half
+/// the axle's force, the wheels at y = 1 m times `right_scale` (1: the planar vehicle of the per-axle file).
+inline fs::path write_two_axle_wheel_forces(const std::string& name, double v_m_s, double length_s, double right_scale = 1) {
+  const fs::path p = green_work_dir() / name;
+  std::ofstream f(p);
+  f << "t_s";
+  for (int w = 1; w <= 4; ++w)
+    f << fmt::format(",x_wheel{0}_m,y_wheel{0}_m,F_static_wheel{0}_N,F_dynamic_wheel{0}_N,F_wheel{0}_N", w);
+  f << "\n";
+  const TwoAxleVehicle veh{v_m_s, -12};
+  for (int i = 0; i * 1e-3 <= length_s + 1e-12; ++i) {
+    const double t = 1e-3 * i;
+    f << fmt::format("{:.17g}", t);
+    for (int a = 0; a < 2; ++a)
+      for (const double y : {-1.0, 1.0}) {
+        const double k = 0.5 * (y > 0 ? right_scale : 1.0);
+        const double dyn = k * veh.dynamic(a, t), stat = k * TwoAxleVehicle::kStatic[a];
+        f << fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", veh.x(a, t), y, stat, dyn, stat + dyn);
+      }
     f << "\n";
   }
   return p;

@@ -1,5 +1,6 @@
 // The Green's functions' cache and the route's bad input: a second run reuses the cached tracks (same
-// receivers.csv, nothing computed); a file of another soil under the entry's name is refused by its hash
+// receivers.csv, nothing computed); a per-axle file's two tracks share one paired impulse run, and tracks
+// stored one by one (from a per-wheel file) serve it instead, with the same receivers to float rounding; a file of another soil under the entry's name is refused by its hash
 // and recomputed, not used; green_compute = never names the missing track and the tracks that are there; a
 // wheel off every stored track names the wheel and the tracks; an unknown method is refused.
 #include "green_cases.hpp"
@@ -10,6 +11,7 @@
 #include "roadvib/common/error.hpp"
 #include "roadvib/green/convolution.hpp"
 #include "roadvib/green/green_cache.hpp"
+#include "roadvib/green/green_store.hpp"
 
 using namespace roadvib;
 using namespace roadvib::test;
@@ -36,7 +38,9 @@ TEST(GreenCache, SecondRunReusesTheTracksAndGivesTheSameReceivers) {
   auto c = quick_case("reuse1", "cache_reuse");
   const Table first = run_stage(c, "green");
   const auto j1 = run_json(c, "green");
-  ASSERT_EQ(j1["green"]["tracks"].size(), 2u);
+  ASSERT_EQ(j1["green"]["tracks"].size(), 1u) << "the per-axle file's two tracks: one paired entry";
+  EXPECT_EQ(j1["green"]["tracks"][0]["y_m"].get<double>(), -1.0);
+  EXPECT_EQ(j1["green"]["tracks"][0]["twin_y_m"].get<double>(), 1.0);
   for (const auto& t : j1["green"]["tracks"]) EXPECT_TRUE(t["computed"].get<bool>());
   c.out = (green_work_dir() / "reuse2").string();
   const Table second = run_stage(c, "green");
@@ -57,7 +61,8 @@ TEST(GreenCache, AFileOfAnotherSoilUnderTheEntrysNameIsRefusedNotUsed) {
   const Table reference = run_stage(fresh, "green");
   const auto jf = run_json(fresh, "green");
   const auto js = run_json(soft, "green");
-  for (std::size_t k = 0; k < 2; ++k) {
+  ASSERT_EQ(js["green"]["tracks"].size(), jf["green"]["tracks"].size());
+  for (std::size_t k = 0; k < jf["green"]["tracks"].size(); ++k) {
     const auto theirs = fs::path(js["green"]["tracks"][k]["file"].get<std::string>());
     const auto ours = fs::path(c.green_cache) / fs::path(jf["green"]["tracks"][k]["file"].get<std::string>()).filename();
     fs::copy_file(theirs, ours, fs::copy_options::overwrite_existing);
@@ -78,9 +83,62 @@ TEST(GreenCache, NeverComputeNamesTheMissingTrackAndTheTracksThere) {
   c.out += "_green";
   const auto e = input_error([&] { stages::run_ground_stage(c); });
   EXPECT_EQ(e.item(), "--green-compute");
-  EXPECT_NE(std::string(e.what()).find("track y = -1 m"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("tracks y = -1 and 1 m (loaded together)"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("tracks of this ground there: none"), std::string::npos) << e.what();
   EXPECT_FALSE(fs::exists(c.out)) << "nothing written";
+}
+
+TEST(GreenCache, TracksStoredOneByOneServeAPerAxleFileAsThePairedEntryDoes) {
+  // A per-wheel file of the same planar vehicle fills a cache with the two tracks one by one; the per-axle
+  // file then uses them (nothing computed) and gives what the paired entry of a fresh cache gives. The two
+  // differ by the float rounding of the stored series only: G(a) + G(b) stored once or twice.
+  auto wheels = quick_case("singles", "cache_singles");
+  wheels.forces = write_two_axle_wheel_forces("cache_singles_wheels.csv", 30 / 3.6, 3.0).string();
+  (void)run_stage(wheels, "green");
+  const auto jw = run_json(wheels, "green");
+  ASSERT_EQ(jw["green"]["tracks"].size(), 2u);
+  for (const auto& t : jw["green"]["tracks"]) EXPECT_FALSE(t.contains("twin_y_m")) << t.dump();
+  auto axles = quick_case("singles_axles", "cache_singles");
+  const Table from_singles = run_stage(axles, "green");
+  const auto ja = run_json(axles, "green");
+  ASSERT_EQ(ja["green"]["tracks"].size(), 2u);
+  for (const auto& t : ja["green"]["tracks"]) EXPECT_FALSE(t["computed"].get<bool>()) << t.dump();
+  auto paired = quick_case("paired", "cache_paired");
+  const Table from_pair = run_stage(paired, "green");
+  const auto jp = run_json(paired, "green");
+  ASSERT_EQ(jp["green"]["tracks"].size(), 1u);
+  EXPECT_TRUE(jp["green"]["tracks"][0]["computed"].get<bool>());
+  ASSERT_EQ(from_pair.columns, from_singles.columns);
+  double worst = 0;
+  for (std::size_t q = 1; q < from_pair.data.size(); ++q) {
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < from_pair.data[q].size(); ++i)
+      peak = std::max(peak, std::abs(from_pair.data[q][i])),
+      diff = std::max(diff, std::abs(from_pair.data[q][i] - from_singles.data[q][i]));
+    ASSERT_GT(peak, 0) << from_pair.columns[q];
+    worst = std::max(worst, diff / peak);
+  }
+  std::printf("paired entry against the two tracks stored one by one: worst difference %.3g of a column's peak\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(GreenCache, APairedEntryRefusesWheelsWithUnequalForces) {
+  // A paired entry holds G(a) + G(b) under one force: a vehicle whose right wheels carry 10 % more than its
+  // left ones is refused, not convolved with it.
+  auto c = quick_case("unequal", "cache_unequal");
+  (void)run_stage(c, "green");  // the per-axle file: the paired entry
+  const auto j = run_json(c, "green");
+  ASSERT_EQ(j["green"]["tracks"].size(), 1u);
+  const auto g = green::read_track_green(fs::path(j["green"]["tracks"][0]["file"].get<std::string>()));
+  ASSERT_TRUE(g.paired());
+  const auto f = sem::read_wheel_forces(write_two_axle_wheel_forces("unequal_wheels.csv", 30 / 3.6, 3.0, 1.1), 2.0);
+  green::ConvolutionCase cc;
+  cc.t_begin_s = 1, cc.duration_s = 1, cc.receiver_names = {"d4m", "d10m"};  // the axles within the stored reach
+  const auto e = input_error([&] { (void)green::convolve({&g}, f, cc); });
+  EXPECT_EQ(e.item(), "--forces");
+  EXPECT_NE(std::string(e.what()).find("do not carry the forces"), std::string::npos) << e.what();
+  const auto same = sem::read_wheel_forces(write_two_axle_wheel_forces("equal_wheels.csv", 30 / 3.6, 3.0, 1.0), 2.0);
+  EXPECT_NO_THROW((void)green::convolve({&g}, same, cc)) << "equal wheels: served";
 }
 
 TEST(GreenCache, AWheelOffTheStoredTracksNamesTheWheelAndTheTracks) {

@@ -121,9 +121,19 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
         g->order != g0.order)
       throw std::invalid_argument("convolve: the tracks differ in sampling, order or receivers");
   require(c.receiver_names.size() == g0.n_receivers(), "convolve", "one receiver name per stored receiver");
+  // The stored tracks, a paired entry's twin included: each wheel's entry and its side of a pair (0, 1).
   std::vector<double> track_y;
-  for (const auto* g : tracks) track_y.push_back(g->track_y_m);
-  const auto track_of = assign_tracks(f, track_y, c);
+  std::vector<std::size_t> entry_of;
+  for (std::size_t tr = 0; tr < tracks.size(); ++tr) {
+    track_y.push_back(tracks[tr]->track_y_m), entry_of.push_back(tr);
+    if (tracks[tr]->paired()) track_y.push_back(tracks[tr]->twin_track_y_m), entry_of.push_back(tr);
+  }
+  const auto stored_track = assign_tracks(f, track_y, c);
+  std::vector<std::size_t> track_of, side_of;
+  for (std::size_t j = 0; j < f.n_wheels(); ++j) {
+    const std::size_t tr = entry_of[stored_track[j]];
+    track_of.push_back(tr), side_of.push_back(tracks[tr]->paired() && track_y[stored_track[j]] != tracks[tr]->track_y_m);
+  }
 
   // Output samples as the moving-load run's receivers.csv: block means of k steps at the block's mean time.
   const double dt = g0.step_dt_s, dtg = g0.dt_s;
@@ -156,9 +166,13 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   for (std::size_t tr = 0; tr < tracks.size(); ++tr) {
     const TrackGreen& g = *tracks[tr];
     const std::size_t nx = g.n_x();
-    std::vector<std::vector<double>> even(nx), odd(nx);
+    // Per side of a pair (one side for a single track): the load sequences of the wheels on it.
+    std::vector<std::vector<double>> sides_even[2] = {std::vector<std::vector<double>>(nx), std::vector<std::vector<double>>(nx)};
+    std::vector<std::vector<double>> sides_odd[2] = {std::vector<std::vector<double>>(nx), std::vector<std::vector<double>>(nx)};
     for (std::size_t j = 0; j < f.n_wheels(); ++j) {
       if (track_of[j] != tr) continue;
+      auto& even = sides_even[side_of[j]];
+      auto& odd = sides_odd[side_of[j]];
       for (std::size_t m = 0; m < n_in; ++m) {
         const double t = c.t_begin_s + double(m) * dtg;
         const double F = loaded_force(f, j, c, t) * dtg;
@@ -182,6 +196,24 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
         }
       }
     }
+    // A paired entry is the response to both patches under one force: it holds when the wheels on one side
+    // load the grid exactly as those on the other (the two wheels of each axle of a planar vehicle).
+    const auto& even = sides_even[0];
+    const auto& odd = sides_odd[0];
+    if (g.paired())
+      for (std::size_t node = 0; node < nx; ++node) {
+        const auto &a = sides_even[0][node], &b = sides_even[1][node];
+        double scale = 0, worst = 0;
+        for (std::size_t m = 0; m < std::max(a.size(), b.size()); ++m) {
+          const double va = m < a.size() ? a[m] : 0, vb = m < b.size() ? b[m] : 0;
+          scale = std::max(scale, std::abs(va)), worst = std::max(worst, std::abs(va - vb));
+        }
+        if (worst > 1e-12 * scale)
+          throw InputError("--forces", fmt::format("{}: the wheels on the track y = {:g} m do not carry the forces of "
+                                                   "those on y = {:g} m, which the paired Green's functions of the "
+                                                   "two tracks need (store the tracks one by one)",
+                                                   f.source, g.track_y_m, g.twin_track_y_m));
+      }
     // Sample i of a stored series is lag (i - lag0) dt_G: output n reads the linear convolution at n + lag0,
     // a circular shift folded into the loads' spectra as exp(+2 pi i q lag0 / L).
     auto transform = [&](const std::vector<double>& a) {
@@ -240,9 +272,9 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
 }
 
 double convolution_seconds(const std::vector<double>& x_edges_m, int order, double step_dt_s, std::size_t steps_per_sample,
-                           double half_length_s, double duration_s, const std::vector<double>& track_y_m,
+                           double half_length_s, double duration_s, const std::vector<TrackPlace>& places,
                            const sem::WheelForces& forces, const ConvolutionCase& c, std::size_t n_receivers) {
-  if (n_receivers == 0 || track_y_m.empty()) return 0;
+  if (n_receivers == 0 || places.empty()) return 0;
   // Stand-ins of the tracks: run_track_green's grid and sampling, zero series.
   TrackGreen g;
   g.order = order, g.x_edges_m = x_edges_m, g.x_m = sem::node_coordinates(x_edges_m, sem::make_gll(order));
@@ -251,10 +283,10 @@ double convolution_seconds(const std::vector<double>& x_edges_m, int order, doub
   g.n_t = g.lag0 + std::size_t(std::ceil(duration_s / g.dt_s - 1e-9)) + 1;
   // Two receivers each (the work grows with the receivers; the loads' part is small beside it).
   const std::size_t nr = std::min<std::size_t>(2, n_receivers);
-  std::vector<TrackGreen> tracks(track_y_m.size(), g);
+  std::vector<TrackGreen> tracks(places.size(), g);
   std::vector<const TrackGreen*> ptrs;
   for (std::size_t t = 0; t < tracks.size(); ++t) {
-    tracks[t].track_y_m = track_y_m[t];
+    tracks[t].track_y_m = places[t].y_m, tracks[t].twin_track_y_m = places[t].twin_y_m;
     tracks[t].receiver_distance_m.assign(nr, 0.0);
     tracks[t].data.assign(nr * g.n_x() * kGreenComponents * g.n_t, 0.0f);
     ptrs.push_back(&tracks[t]);

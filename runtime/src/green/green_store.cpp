@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
 #include <limits>
@@ -25,11 +26,12 @@ namespace {
 constexpr const char* kFormat = "roadvib-green-1";
 constexpr const char* kUnits =
     "x_edges_m, x_m, receiver_distance_m, receiver_z_m: m; lag_s: s; displacement_m_per_N: m/N; "
-    "velocity_m_s_per_N: m/s/N; acceleration_m_s2_per_N: m/s^2/N; track_y_m, patch_length_m, patch_width_m, "
+    "velocity_m_s_per_N: m/s/N; acceleration_m_s2_per_N: m/s^2/N; track_y_m, twin_track_y_m, patch_length_m, patch_width_m, "
     "x_max_m: m; dt_s, step_dt_s, duration_s, pulse_half_length_s: s; fmax_hz, pulse_f_pass_hz, pulse_f_stop_hz: Hz";
 constexpr const char* kDescription =
     "Surface response per newton of an x-invariant road to a band-limited vertical impulse on one tyre patch "
-    "at x = 0, y = track_y_m, recorded at x = x_m (x >= 0) and y = -receiver_distance_m, "
+    "at x = 0, y = track_y_m (with a second patch at y = twin_track_y_m, loaded with it, when that attribute is "
+    "present), recorded at x = x_m (x >= 0) and y = -receiver_distance_m, "
     "series [receiver][x][x y z][lag].";
 
 /// One 4D dataset: its name and the first of its three components in TrackGreen::data.
@@ -225,6 +227,7 @@ void write_file(const std::filesystem::path& tmp, const TrackGreen& g) {
   write_string_attribute(root, "key_hash", g.key_hash);
   write_string_attribute(root, "key_text", g.key_text);
   write_double_attribute(root, "track_y_m", g.track_y_m);
+  if (g.paired()) write_double_attribute(root, "twin_track_y_m", g.twin_track_y_m);
   write_double_attribute(root, "patch_length_m", g.patch_length_m);
   write_double_attribute(root, "patch_width_m", g.patch_width_m);
   write_int_attribute(root, "order", g.order);
@@ -381,6 +384,11 @@ void read_header(hid_t f, TrackGreen& g) {
   g.key_hash = read_string_attribute(f, "key_hash");
   g.key_text = read_string_attribute(f, "key_text");
   g.track_y_m = read_double_attribute(f, "track_y_m");
+  const htri_t twin = H5Aexists(f, "twin_track_y_m");  // paired entries only
+  if (twin < 0) fail_hdf5("reading attribute twin_track_y_m");
+  g.twin_track_y_m = twin > 0 ? read_double_attribute(f, "twin_track_y_m") : std::numeric_limits<double>::quiet_NaN();
+  if (twin > 0 && !std::isfinite(g.twin_track_y_m))
+    throw Failure(fmt::format("twin_track_y_m is {}, expected a finite y", g.twin_track_y_m));
   g.patch_length_m = read_double_attribute(f, "patch_length_m");
   g.patch_width_m = read_double_attribute(f, "patch_width_m");
   const std::int64_t order = read_int_attribute(f, "order");

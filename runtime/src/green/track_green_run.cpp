@@ -30,20 +30,29 @@ TrackGreen run_track_green(const sem::GroundModel& model, const TrackGreenRun& s
   out.x_edges_m.front() = 0.0;
   out.x_m = sem::node_coordinates(out.x_edges_m, box.gll());
   out.order = g.order;
-  out.track_y_m = spec.track_y_m, out.patch_length_m = spec.patch_length_m, out.patch_width_m = spec.patch_width_m;
+  out.track_y_m = spec.track_y_m, out.twin_track_y_m = spec.twin_track_y_m, out.patch_length_m = spec.patch_length_m, out.patch_width_m = spec.patch_width_m;
   out.receiver_distance_m = spec.receiver_distance_m;
   out.x_max_m = out.x_edges_m.back(), out.duration_s = spec.duration_s, out.fmax_hz = spec.fmax_hz;
   out.version = ROADVIB_VERSION;
 
-  // The unit load's nodal forces, on the road strip when there is one.
+  // The unit load's nodal forces (one newton on each patch), on the road strip when there is one.
   const double hl = 0.5 * spec.patch_length_m, hw = 0.5 * spec.patch_width_m;
-  const double y0 = spec.track_y_m - hw, y1 = spec.track_y_m + hw;
-  if (model.road_y_max_m > model.road_y_min_m)
-    require(y0 >= model.road_y_min_m - 1e-9 && y1 <= model.road_y_max_m + 1e-9, "wheel track",
-            fmt::format("the patch at y = {:g}..{:g} m leaves the road strip y = {:g}..{:g} m", y0, y1,
-                        model.road_y_min_m, model.road_y_max_m));
+  std::vector<double> centres{spec.track_y_m};
+  if (out.paired()) {
+    require(std::abs(spec.twin_track_y_m - spec.track_y_m) >= spec.patch_width_m, "wheel track",
+            fmt::format("the twin patch at y = {:g} m overlaps the patch at y = {:g} m (width {:g} m)",
+                        spec.twin_track_y_m, spec.track_y_m, spec.patch_width_m));
+    centres.push_back(spec.twin_track_y_m);
+  }
   std::vector<std::pair<std::size_t, double>> unit;
-  sem::add_patch_forces(box, spec.load_x_m - hl, spec.load_x_m + hl, y0, y1, 1.0, unit);
+  for (double yc : centres) {
+    const double y0 = yc - hw, y1 = yc + hw;
+    if (model.road_y_max_m > model.road_y_min_m)
+      require(y0 >= model.road_y_min_m - 1e-9 && y1 <= model.road_y_max_m + 1e-9, "wheel track",
+              fmt::format("the patch at y = {:g}..{:g} m leaves the road strip y = {:g}..{:g} m", y0, y1,
+                          model.road_y_min_m, model.road_y_max_m));
+    sem::add_patch_forces(box, spec.load_x_m - hl, spec.load_x_m + hl, y0, y1, 1.0, unit);
+  }
 
   // Sampling: block means of k steps, dt_G = k dt; the pulse's centre on a block start, lag0 blocks in.
   sem::GroundRunCase rc = spec.run;
@@ -67,10 +76,13 @@ TrackGreen run_track_green(const sem::GroundModel& model, const TrackGreenRun& s
   for (double d : spec.receiver_distance_m) out.receiver_z_m.push_back(model.surface_z_m(-d));
   rc.duration_s = double(out.n_t * k - 1) * dt;  // n_t whole blocks of k steps (run_ground_loaded: duration / dt + 1 steps)
   rc.ramp_s = 0, rc.t_begin_s = 0, rc.record_block = int(k), rc.snapshot_every = 0;
-  log << fmt::format("Green's functions of the track y = {:g} m: band-limited impulse (flat within {:g} to {:g} Hz, "
+  const std::string what = out.paired() ? fmt::format("the tracks y = {:g} and {:g} m loaded together", spec.track_y_m,
+                                                      spec.twin_track_y_m)
+                                        : fmt::format("the track y = {:g} m", spec.track_y_m);
+  log << fmt::format("Green's functions of {}: band-limited impulse (flat within {:g} to {:g} Hz, "
                      "stop from {:g} Hz, {:g} s long) at x = 0, recorded at {} points along x = 0..{:g} m on {} "
                      "receiver lines, {:g} s after its centre, sampled every {:g} s\n",
-                     spec.track_y_m, spec.pulse.ripple, spec.pulse.f_pass_hz, spec.pulse.f_stop_hz,
+                     what, spec.pulse.ripple, spec.pulse.f_pass_hz, spec.pulse.f_stop_hz,
                      2 * spec.pulse.half_length_s, out.x_m.size(), out.x_max_m, spec.receiver_distance_m.size(),
                      spec.duration_s, dt_g);
   const auto res = sem::run_ground_loaded(

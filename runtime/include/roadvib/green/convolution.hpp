@@ -8,7 +8,9 @@
 // (FFTW). The result equals the moving-load run of the same model with its forces filtered by the pulse's
 // spectrum (green/pulse.hpp), sampled as receivers.csv is (block means of the run's steps). The pulse is
 // centred on zero lag, so the forces are read up to its half-length past the window's end (from the file,
-// or its last values held): the end of the window is not an end of the load.
+// or its last values held): the end of the window is not an end of the load. A paired entry's sequences
+// are those of the wheels on its first track, once: they must equal those on its twin (to 1e-12), else an
+// InputError("--forces").
 #pragma once
 
 #include <string>
@@ -41,17 +43,18 @@ std::vector<std::size_t> assign_tracks(const sem::WheelForces& forces, const std
                                        const ConvolutionCase& c);
 
 /// receivers.csv's table (t_s in the force file's time, then NAME_ux_m ... NAME_az_m_s2 per receiver) from
-/// the tracks' functions (all with the same receivers and sampling). InputError("--forces ...") when the
+/// the tracks' functions (all with the same receivers and sampling; a paired entry serves the wheels of both
+/// its tracks). InputError("--forces ...") when the
 /// file does not cover the run or a wheel comes farther than the stored x_max from the receiver line.
 Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelForces& forces, const ConvolutionCase& c);
 
-/// What convolve(tracks, forces, c) will take, s, for tracks of `n_receivers` receivers on the recording grid
+/// What convolve(tracks, forces, c) will take, s, for the entries `tracks` of `n_receivers` receivers on the recording grid
 /// of the elements `x_edges_m` (0 to x_max) of order `order`, sampled every k = `steps_per_sample` steps of
 /// `step_dt_s` over `duration_s` after the pulse's centre (its half-length `half_length_s` before it), as
 /// run_track_green records them: convolve itself, timed on stand-ins of the tracks (zero series of that
 /// grid and sampling) with two receivers, scaled to n_receivers.
 double convolution_seconds(const std::vector<double>& x_edges_m, int order, double step_dt_s, std::size_t steps_per_sample,
-                           double half_length_s, double duration_s, const std::vector<double>& track_y_m,
+                           double half_length_s, double duration_s, const std::vector<TrackPlace>& tracks,
                            const sem::WheelForces& forces, const ConvolutionCase& c, std::size_t n_receivers);
 
 /// The fraction of the loaded forces' dynamic energy (their deviation from the static part, as ramped in

@@ -1,8 +1,8 @@
-// The Green's functions' container: one HDF5 file per wheel track (Debian's libhdf5, the C API), readable by
+// The Green's functions' container: one HDF5 file per wheel track or pair of tracks (Debian's libhdf5, the C API), readable by
 // any HDF5 tool (h5dump, h5py). Layout (format "roadvib-green-1"):
 //   root attributes  format, roadvib_version, key_hash, key_text, track_y_m, patch_length_m, patch_width_m,
 //                    order, dt_s, step_dt_s, lag0, x_max_m, duration_s, fmax_hz, pulse_f_pass_hz, pulse_f_stop_hz,
-//                    pulse_ripple, pulse_half_length_s, units, description
+//                    pulse_ripple, pulse_half_length_s, units, description; twin_track_y_m on a paired entry only
 //   /x_edges_m, /x_m, /receiver_distance_m, /receiver_z_m, /lag_s   1D float64
 //   /displacement_m_per_N, /velocity_m_s_per_N, /acceleration_m_s2_per_N   float32 [receiver][x][xyz][lag],
 //                    chunked per receiver with HDF5's Fletcher-32 checksum (a corrupted file fails to read)

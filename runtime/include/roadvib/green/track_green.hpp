@@ -6,9 +6,14 @@
 // vertical load's response is even in x for the y and z components and odd for the x component, so only
 // x >= 0 is stored. Along x the recorded field is interpolated with the elements' own Lagrange basis on
 // their GLL nodes, which is the spectral-element field itself at any x.
+// A paired entry holds the response to two patches loaded together by the same impulse (at track_y_m and
+// twin_track_y_m): by linearity, the sum of the two tracks' functions, which serves exactly every pair of
+// wheels that run on those tracks side by side with equal forces (the two wheels of a planar vehicle's axle).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +25,13 @@ struct PulseSpec {
   double f_pass_hz = 0, f_stop_hz = 0, ripple = 1e-3, half_length_s = 0;
 };
 
+/// Where an entry's patches lie: one track at y_m, or a pair with its twin at twin_y_m (NaN: one track).
+struct TrackPlace {
+  double y_m = 0;
+  double twin_y_m = std::numeric_limits<double>::quiet_NaN();
+  bool paired() const { return !std::isnan(twin_y_m); }
+};
+
 /// Components per recorded point, as receivers.csv orders them: 0-2 u x y z [m/N], 3-5 v [m/s/N], 6-8 a [m/s^2/N].
 inline constexpr std::size_t kGreenComponents = 9;
 
@@ -28,6 +40,8 @@ struct TrackGreen {
   std::string key_hash;      ///< 16 hex digits of the FNV-1a 64-bit hash of key_text: names the cache entry
   std::string version;       ///< roadvib version that computed them
   double track_y_m = 0;      ///< y of the loaded patch's centre (the vehicle's centre line is y = 0)
+  /// y of the second patch of a paired entry (loaded with the first, same force); NaN: one track.
+  double twin_track_y_m = std::numeric_limits<double>::quiet_NaN();
   double patch_length_m = 0, patch_width_m = 0;
   int order = 0;                          ///< spectral-element order (interpolation along x)
   std::vector<double> x_edges_m;          ///< element edges along x from 0 to x_max_m, ascending
@@ -44,6 +58,7 @@ struct TrackGreen {
   /// receiver r, x = x_m[i], sample k.
   std::vector<float> data;
 
+  bool paired() const { return !std::isnan(twin_track_y_m); }
   std::size_t n_x() const { return x_m.size(); }
   std::size_t n_receivers() const { return receiver_distance_m.size(); }
   const float* series(std::size_t r, std::size_t i, std::size_t c) const {

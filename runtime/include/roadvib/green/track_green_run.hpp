@@ -2,9 +2,11 @@
 // on one tyre patch centred at (x = 0, track_y_m), the response recorded at the GLL nodes of the surface
 // elements from x = 0 to x_max_m on each receiver's line y = -d (green/track_green.hpp). The model must have
 // an element edge at x = 0 and reach at least x_max_m; its x range and faces are the caller's (the ground
-// stage gives it the moving-load run's margins).
+// stage gives it the moving-load run's margins). With a twin track, a second patch at (x = 0, twin_track_y_m)
+// takes the same impulse: the run gives a paired entry (green/track_green.hpp).
 #pragma once
 
+#include <limits>
 #include <ostream>
 #include <vector>
 
@@ -16,6 +18,7 @@ namespace roadvib::green {
 
 struct TrackGreenRun {
   double track_y_m = 0;
+  double twin_track_y_m = std::numeric_limits<double>::quiet_NaN();  ///< NaN: one patch
   /// The load's centre along x (0 for Green's functions; elsewhere to measure, against the run at 0, how well
   /// the grid and the model's invariance along x hold: the series stay on the grid from the edge at x = 0).
   double load_x_m = 0;
