@@ -10,6 +10,7 @@
 //   ./build/default/bench/bench_green                              # 50 Hz, the 8 cases, the stage's defaults
 //   ./build/default/bench/bench_green --fmax-hz 25 --cases trapezoid:30:road,half-sine:60:none
 //   ./build/default/bench/bench_green --absorbing-layer-m auto      # both routes with the absorbing layer
+//   ./build/default/bench/bench_green --absorbing-kind pml --absorbing-layer-m 10 --absorbing-amplitude 0.0001
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -68,6 +69,8 @@ std::vector<Case> parse_cases(const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"bench_green: ground_response --method green against --method direct on the same case"};
   std::string out = "/tmp/roadvib_bench_green", receivers = "2,4,8,12,16,20,24", layer = "none", load = "total";
+  std::string kind = "sponge", damping = "band-limited";
+  double amplitude = 0.1;
   std::string cases_text =
       "trapezoid:30:road,trapezoid:60:road,half-sine:30:road,half-sine:60:road,"
       "trapezoid:30:none,trapezoid:60:none,half-sine:30:none,half-sine:60:none";
@@ -78,6 +81,9 @@ int main(int argc, char** argv) {
   app.add_option("--cases", cases_text, "OBSTACLE:SPEED_KMH:road|none, comma-separated");
   app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness (both routes)");
   app.add_option("--load", load, "the ground stage's load: total | dynamic");
+  app.add_option("--absorbing-kind", kind, "the absorbing layer's kind: sponge | pml (both routes)");
+  app.add_option("--absorbing-amplitude", amplitude, "the layer's round-trip amplitude (0.1; a PML wants 1e-3 or less)");
+  app.add_option("--damping-model", damping, "the soil's damping: band-limited | kelvin-voigt (both routes)");
   CLI11_PARSE(app, argc, argv);
   const auto cases = parse_cases(cases_text);
   const bench::BenchStages work(out);
@@ -97,6 +103,7 @@ int main(int argc, char** argv) {
     gc.forces = (cdir / "vehicle" / "contact_forces.csv").string(), gc.fmax = fmax, gc.receivers = receivers;
     if (!cs.road) gc.road.clear();
     gc.load = load, gc.absorbing_layer = layer, gc.snapshot_every = 0, gc.green_cache = (dir / "cache").string();
+    gc.absorbing_kind = kind, gc.absorbing_amplitude = amplitude, gc.damping = damping;
     double seconds[2] = {0, 0};
     Table rec[2];
     nlohmann::json run[2];
@@ -117,8 +124,10 @@ int main(int argc, char** argv) {
     };
     std::string green_runs;
     for (const auto& t : run[1]["green"]["tracks"])
-      green_runs += fmt::format(" y={:g}m:{}{:.1f}s", t["y_m"].get<double>(), t["computed"].get<bool>() ? "" : "cached ",
-                                t["seconds"].get<double>());
+      green_runs += fmt::format(" y={}m:{}{:.1f}s",
+                                t.contains("twin_y_m") ? fmt::format("{:g}&{:g}", t["y_m"].get<double>(), t["twin_y_m"].get<double>())
+                                                       : fmt::format("{:g}", t["y_m"].get<double>()),
+                                t["computed"].get<bool>() ? "" : "cached ", t["seconds"].get<double>());
     lines.push_back(fmt::format("{}: direct {:.1f} s; green {:.1f} s (tracks{}; convolution {:.2f} s)", cs.name(), seconds[0],
                                 seconds[1], green_runs, run[1]["green"]["convolution_s"].get<double>()));
     std::printf("\n%s\n  %6s %10s %10s %10s %10s %10s\n", lines.back().c_str(), "d_m", "L2_v_%", "L2_vz_%", "dPPVz_%",
@@ -157,9 +166,9 @@ int main(int argc, char** argv) {
     summary.push_back(jc);
   }
   std::ofstream(dir / "bench_green.json") << summary.dump(2) << "\n";
-  std::printf("\nbench_green: f_max %g Hz, load %s, absorbing layer %s, low-pass %g Hz; green = ground_response --method "
-              "green, direct = --method direct, same case\n",
-              fmax, load.c_str(), layer.c_str(), 0.8 * fmax);
+  std::printf("\nbench_green: f_max %g Hz, load %s, absorbing layer %s (%s, amplitude %g), damping %s, low-pass %g Hz; "
+              "green = ground_response --method green, direct = --method direct, same case\n",
+              fmax, load.c_str(), layer.c_str(), kind.c_str(), amplitude, damping.c_str(), 0.8 * fmax);
   for (const auto& l : lines) std::printf("  %s\n", l.c_str());
   std::printf("wrote %s\n", (dir / "bench_green.json").c_str());
   return 0;

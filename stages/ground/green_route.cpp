@@ -101,6 +101,29 @@ std::string tracks_in_cache(const fs::path& dir, const std::string& key) {
   return out + " m";
 }
 
+/// True when the wheels run on the two tracks in pairs, one on each, with the same x and force histories
+/// (a planar vehicle: each axle's two wheels, written with the same force or halved from a per-axle file).
+bool wheels_in_equal_pairs(const sem::WheelForces& f, const std::vector<double>& tracks) {
+  if (tracks.size() != 2) return false;
+  std::vector<std::size_t> on[2];
+  for (std::size_t j = 0; j < f.n_wheels(); ++j) {
+    const double y = f.wheels[j].y_m.empty() ? 0.0 : f.wheels[j].y_m.front();
+    on[std::abs(y - tracks[0]) <= std::abs(y - tracks[1]) ? 0 : 1].push_back(j);
+  }
+  if (on[0].size() != on[1].size()) return false;
+  std::vector<bool> used(f.n_wheels(), false);
+  for (std::size_t a : on[0]) {
+    const auto& wa = f.wheels[a];
+    const auto twin = std::find_if(on[1].begin(), on[1].end(), [&](std::size_t b) {
+      const auto& wb = f.wheels[b];
+      return !used[b] && wa.x_m == wb.x_m && wa.F_N == wb.F_N && wa.F_dynamic_N == wb.F_dynamic_N;
+    });
+    if (twin == on[1].end()) return false;
+    used[*twin] = true;
+  }
+  return true;
+}
+
 }  // namespace
 
 void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& checkpoints) {
@@ -158,10 +181,10 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
     e.compute = c.green_compute == "always" || e.lookup.state != green::CacheLookup::State::hit;
     return e;
   };
-  // The wheels of a per-axle file run in pairs with equal forces (each half its axle's): one impulse run
-  // with both tracks loaded serves them, unless the two tracks are already stored one by one.
+  // Wheels in pairs with equal forces on two tracks (a planar vehicle): one impulse run with both tracks
+  // loaded serves them, unless the two tracks are already stored one by one.
   std::vector<Entry> entries;
-  if (!forces.per_wheel && tracks.size() == 2) {
+  if (wheels_in_equal_pairs(forces, tracks)) {
     Entry pair = entry({tracks[0], tracks[1]});
     Entry lower = entry({tracks[0]}), upper = entry({tracks[1]});
     if (pair.compute && !lower.compute && !upper.compute)

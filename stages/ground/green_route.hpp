@@ -2,10 +2,10 @@
 // x, one impulse run per wheel track (green/track_green_run.hpp) gives the response to a load anywhere on
 // that track, so that any vehicle, obstacle and speed on the same ground is a convolution
 // (green/convolution.hpp). The functions are cached (green/green_cache.hpp) by a hash of the ground, the
-// box, the resolution, the receivers and the track; a run computes only the tracks the cache lacks. The two
-// tracks of a per-axle force file (a planar vehicle: each wheel carries half its axle's force) share one
-// impulse run with both patches loaded (a paired entry, exact by linearity), unless the cache already holds
-// them one by one.
+// box, the resolution, the receivers and the track; a run computes only the tracks the cache lacks. Wheels that
+// run in pairs on two tracks with equal x and force histories (a planar vehicle: the vehicle step gives an
+// axle's two wheels the same force; a per-axle file halves it onto them) share one impulse run with both
+// patches loaded (a paired entry, exact by linearity), unless the cache already holds the tracks one by one.
 //
 // The impulse run's box: the moving-load run's y range, depth, faces and absorbing layer; along x symmetric
 // about the load (x = 0), to x_max + the margin on either side. Its pulse is flat to f_max within 0.1 % and stops at

@@ -89,11 +89,12 @@ TEST(GreenCache, NeverComputeNamesTheMissingTrackAndTheTracksThere) {
 }
 
 TEST(GreenCache, TracksStoredOneByOneServeAPerAxleFileAsThePairedEntryDoes) {
-  // A per-wheel file of the same planar vehicle fills a cache with the two tracks one by one; the per-axle
-  // file then uses them (nothing computed) and gives what the paired entry of a fresh cache gives. The two
-  // differ by the float rounding of the stored series only: G(a) + G(b) stored once or twice.
+  // A per-wheel file of a vehicle with unequal wheels fills a cache with the two tracks one by one; the
+  // planar vehicle's per-axle file then uses them (nothing computed) and gives what the paired entry of a
+  // fresh cache gives. The two differ by the float rounding of the stored series only: G(a) + G(b) stored
+  // once or twice.
   auto wheels = quick_case("singles", "cache_singles");
-  wheels.forces = write_two_axle_wheel_forces("cache_singles_wheels.csv", 30 / 3.6, 3.0).string();
+  wheels.forces = write_two_axle_wheel_forces("cache_singles_wheels.csv", 30 / 3.6, 3.0, 1.1).string();
   (void)run_stage(wheels, "green");
   const auto jw = run_json(wheels, "green");
   ASSERT_EQ(jw["green"]["tracks"].size(), 2u);
@@ -120,6 +121,17 @@ TEST(GreenCache, TracksStoredOneByOneServeAPerAxleFileAsThePairedEntryDoes) {
   }
   std::printf("paired entry against the two tracks stored one by one: worst difference %.3g of a column's peak\n", worst);
   EXPECT_LT(worst, 1e-6);
+}
+
+TEST(GreenCache, APerWheelFileOfEqualWheelsUsesOnePairedEntry) {
+  // The vehicle step writes a planar vehicle per wheel, each axle's two wheels with the same force: one
+  // paired impulse run, as for the per-axle file.
+  auto c = quick_case("wheels_paired", "cache_wheels_paired");
+  c.forces = write_two_axle_wheel_forces("wheels_paired.csv", 30 / 3.6, 3.0, 1.0).string();
+  (void)run_stage(c, "green");
+  const auto j = run_json(c, "green");
+  ASSERT_EQ(j["green"]["tracks"].size(), 1u);
+  EXPECT_EQ(j["green"]["tracks"][0]["twin_y_m"].get<double>(), 1.0);
 }
 
 TEST(GreenCache, APairedEntryRefusesWheelsWithUnequalForces) {
