@@ -2,7 +2,10 @@
 // roadvib_codegen into gen_element_kernels, which writes the kernels of runtime/include/roadvib/fem/element_kernel.hpp.
 // Shape functions: Zienkiewicz, Taylor & Zhu, "The Finite Element Method: Its Basis and Fundamentals",
 // 7th ed. 2013, sections 6.5-6.8 (Lagrange tetrahedra in volume coordinates, serendipity quadrilaterals,
-// trilinear hexahedra, triangular prisms); node orders from the VTK file-format document.
+// trilinear hexahedra, triangular prisms); node orders from the VTK file-format document. The mass-lumped
+// P2+ simplices (tri7, tet15): P2 enriched with the face and interior bubbles and lumped by the nodal
+// quadrature of Chin-Joe-Kong, Mulder & van Veldhuizen (J. Eng. Math. 35, 405, 1999), the P2+ elements of
+// Geevers, Mulder & van der Vegt (SIAM J. Sci. Comput. 40(5), A2830, 2018).
 #include <ginac/ginac.h>
 
 #include "roadvib/codegen/elements/element_def.hpp"
@@ -40,31 +43,31 @@ ElementDef quadratic_simplex(ElementDef e, int dim, const std::vector<std::pair<
 
 ElementDef tet4() {
   ElementDef e{"tet4", "4-node linear tetrahedron (Abaqus C3D4)", Family::tetrahedron, 1,
-               {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, barycentric(3), true};
+               {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, barycentric(3), true, {}};
   return e;
 }
 
 ElementDef tet10() {
   ElementDef e{"tet10", "10-node quadratic tetrahedron (Abaqus C3D10)", Family::tetrahedron, 2,
-               {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {}, false};
+               {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {}, false, {}};
   return quadratic_simplex(e, 3, {{0, 1}, {1, 2}, {0, 2}, {0, 3}, {1, 3}, {2, 3}});
 }
 
 ElementDef tri3() {
   return {"tri3", "3-node linear triangle (face of tet4 and wedge6)", Family::triangle, 1,
-          {{0, 0}, {1, 0}, {0, 1}}, barycentric(2), true};
+          {{0, 0}, {1, 0}, {0, 1}}, barycentric(2), true, {}};
 }
 
 ElementDef tri6() {
   ElementDef e{"tri6", "6-node quadratic triangle (face of tet10 and wedge15)", Family::triangle, 2,
-               {{0, 0}, {1, 0}, {0, 1}}, {}, false};
+               {{0, 0}, {1, 0}, {0, 1}}, {}, false, {}};
   return quadratic_simplex(e, 2, {{0, 1}, {1, 2}, {2, 0}});
 }
 
 const std::vector<std::vector<ex>> kSquare{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
 
 ElementDef quad4() {
-  ElementDef e{"quad4", "4-node bilinear quadrilateral (face of hex8 and wedge6)", Family::quadrilateral, 1, kSquare, {}, true};
+  ElementDef e{"quad4", "4-node bilinear quadrilateral (face of hex8 and wedge6)", Family::quadrilateral, 1, kSquare, {}, true, {}};
   for (const auto& p : kSquare) e.N.push_back((1 + p[0] * xi(0)) * (1 + p[1] * xi(1)) / 4);
   return e;
 }
@@ -72,7 +75,7 @@ ElementDef quad4() {
 // Serendipity: corners (1 + xi xa)(1 + eta ea)(xi xa + eta ea - 1)/4, mid-sides (1 - xi^2)(1 + eta ea)/2
 // and (1 + xi xa)(1 - eta^2)/2 (ZTZ eq. 6.12).
 ElementDef quad8() {
-  ElementDef e{"quad8", "8-node serendipity quadrilateral (face of wedge15)", Family::quadrilateral, 2, kSquare, {}, false};
+  ElementDef e{"quad8", "8-node serendipity quadrilateral (face of wedge15)", Family::quadrilateral, 2, kSquare, {}, false, {}};
   for (const auto& p : kSquare)
     e.N.push_back((1 + p[0] * xi(0)) * (1 + p[1] * xi(1)) * (p[0] * xi(0) + p[1] * xi(1) - 1) / 4);
   for (int k = 0; k < 4; ++k) {
@@ -86,7 +89,7 @@ ElementDef quad8() {
 }
 
 ElementDef hex8() {
-  ElementDef e{"hex8", "8-node trilinear hexahedron, full 2x2x2 integration (Abaqus C3D8)", Family::hexahedron, 1, {}, {}, true};
+  ElementDef e{"hex8", "8-node trilinear hexahedron, full 2x2x2 integration (Abaqus C3D8)", Family::hexahedron, 1, {}, {}, true, {}};
   for (int z : {-1, 1})
     for (const auto& p : kSquare) {
       e.nodes.push_back({p[0], p[1], z});
@@ -97,7 +100,7 @@ ElementDef hex8() {
 
 // Prisms: triangle (xi, eta) x zeta in [-1, 1], corners 0-2 at zeta = -1.
 ElementDef wedge6() {
-  ElementDef e{"wedge6", "6-node linear prism (Abaqus C3D6), the shell of the ground mesh", Family::wedge, 1, {}, {}, true};
+  ElementDef e{"wedge6", "6-node linear prism (Abaqus C3D6), the shell of the ground mesh", Family::wedge, 1, {}, {}, true, {}};
   const auto L = barycentric(2);
   const std::vector<std::vector<ex>> tri{{0, 0}, {1, 0}, {0, 1}};
   for (int z : {-1, 1})
@@ -111,7 +114,7 @@ ElementDef wedge6() {
 // 15-node serendipity prism (ZTZ section 6.8, fig. 6.19): corners L (2L - 1)(1 + z zeta)/2 - L (1 - zeta^2)/2,
 // triangle mid-edges 2 Li Lj (1 + z zeta), vertical mid-edges L (1 - zeta^2).
 ElementDef wedge15() {
-  ElementDef e{"wedge15", "15-node quadratic prism (Abaqus C3D15)", Family::wedge, 2, {}, {}, false};
+  ElementDef e{"wedge15", "15-node quadratic prism (Abaqus C3D15)", Family::wedge, 2, {}, {}, false, {}};
   const auto L = barycentric(2);
   const std::vector<std::vector<ex>> tri{{0, 0}, {1, 0}, {0, 1}};
   const ex z2 = 1 - xi(2) * xi(2);
@@ -133,9 +136,71 @@ ElementDef wedge15() {
   return e;
 }
 
+// The 7-node P2+ triangle: the bubble b = 27 L0 L1 L2 (1 at the centroid, 0 at the other nodes); each
+// P2 function minus its centroid value times b: mid-edges 4 Li Lj - 4/9 b, corners Li (2 Li - 1) + 1/9 b.
+// Nodal weights (area 1/2): corners 1/40, mid-edges 1/15, centroid 9/40 (degree 3).
+ElementDef tri7() {
+  ElementDef e = tri6();
+  e.name = "tri7", e.description = "7-node mass-lumped P2+ triangle (face of tet15)", e.lumped = false;
+  const auto L = barycentric(2);
+  const ex b = 27 * L[0] * L[1] * L[2];
+  for (int a = 0; a < 6; ++a) e.N[a] = e.N[a] + (a < 3 ? numeric(1, 9) : numeric(-4, 9)) * b;
+  e.N.push_back(b);
+  e.nodes.push_back({numeric(1, 3), numeric(1, 3)});
+  e.nodal_weights = {numeric(1, 40), numeric(1, 40), numeric(1, 40), numeric(1, 15), numeric(1, 15), numeric(1, 15),
+                     numeric(9, 40)};
+  return e;
+}
+
+// The 15-node P2+ tetrahedron: the interior bubble c = 256 L0 L1 L2 L3; the face bubbles 27 Li Lj Lk minus
+// 27/64 c (zero at the centroid); then each P2 function minus its values at the face centroids times their
+// bubbles and at the centroid times c: mid-edges 4 Li Lj - 4/9 (its two faces' bubbles) - 1/4 c, corners
+// Li (2 Li - 1) + 1/9 (its three faces' bubbles) + 1/8 c. Nodal weights (volume 1/6; Chin-Joe-Kong et al.
+// 1999): corners 17/5040, mid-edges 2/315, face centroids 9/560, centroid 16/315; exact for degree 3 and
+// for the bubbles.
+ElementDef tet15() {
+  ElementDef e = tet10();
+  e.name = "tet15", e.description = "15-node mass-lumped P2+ tetrahedron (Geevers, Mulder & van der Vegt 2018)";
+  const auto L = barycentric(3);
+  const ex c = 256 * L[0] * L[1] * L[2] * L[3];
+  // The mesh's local faces 013, 123, 203, 021 (mesher/include/roadvib/mesh/element.hpp).
+  const int faces[4][3] = {{0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {0, 2, 1}};
+  const std::vector<std::vector<ex>> corner{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  std::vector<ex> face_bubble;
+  for (const auto& f : faces) face_bubble.push_back(27 * L[f[0]] * L[f[1]] * L[f[2]] - numeric(27, 64) * c);
+  auto on_face = [&](int face, int node) { return node == faces[face][0] || node == faces[face][1] || node == faces[face][2]; };
+  const int edges[6][2] = {{0, 1}, {1, 2}, {0, 2}, {0, 3}, {1, 3}, {2, 3}};
+  for (int a = 0; a < 4; ++a) {
+    ex n = e.N[a] + numeric(1, 8) * c;
+    for (int f = 0; f < 4; ++f)
+      if (on_face(f, a)) n += numeric(1, 9) * face_bubble[f];
+    e.N[a] = n;
+  }
+  for (int k = 0; k < 6; ++k) {
+    ex n = e.N[4 + k] - numeric(1, 4) * c;
+    for (int f = 0; f < 4; ++f)
+      if (on_face(f, edges[k][0]) && on_face(f, edges[k][1])) n -= numeric(4, 9) * face_bubble[f];
+    e.N[4 + k] = n;
+  }
+  for (int f = 0; f < 4; ++f) {
+    e.N.push_back(face_bubble[f]);
+    std::vector<ex> p(3, 0);
+    for (int v : faces[f])
+      for (int k = 0; k < 3; ++k) p[k] += corner[v][k] / 3;
+    e.nodes.push_back(p);
+  }
+  e.N.push_back(c);
+  e.nodes.push_back({numeric(1, 4), numeric(1, 4), numeric(1, 4)});
+  e.nodal_weights.assign(4, numeric(17, 5040));
+  for (int k = 0; k < 6; ++k) e.nodal_weights.push_back(numeric(2, 315));
+  for (int f = 0; f < 4; ++f) e.nodal_weights.push_back(numeric(9, 560));
+  e.nodal_weights.push_back(numeric(16, 315));
+  return e;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return roadvib::codegen::elements::generate_main(
-      argc, argv, {tet4(), tet10(), wedge6(), wedge15(), hex8(), tri3(), tri6(), quad4(), quad8()});
+      argc, argv, {tet4(), tet10(), wedge6(), wedge15(), hex8(), tri3(), tri6(), quad4(), quad8(), tet15(), tri7()});
 }

@@ -43,12 +43,14 @@ inline double affine_det() {
 inline double reference_measure(Shape s) {
   switch (s) {
     case Shape::tet4:
-    case Shape::tet10: return 1.0 / 6.0;
+    case Shape::tet10:
+    case Shape::tet15: return 1.0 / 6.0;
     case Shape::wedge6:
     case Shape::wedge15: return 1.0;
     case Shape::hex8: return 8.0;
     case Shape::tri3:
-    case Shape::tri6: return 0.5;
+    case Shape::tri6:
+    case Shape::tri7: return 0.5;
     case Shape::quad4:
     case Shape::quad8: return 4.0;
   }
@@ -59,12 +61,14 @@ inline double reference_measure(Shape s) {
 inline std::vector<std::array<double, 3>> interior_points(Shape s) {
   switch (s) {
     case Shape::tet4:
-    case Shape::tet10: return {{0.1, 0.2, 0.3}, {0.25, 0.25, 0.25}, {0.6, 0.1, 0.05}};
+    case Shape::tet10:
+    case Shape::tet15: return {{0.1, 0.2, 0.3}, {0.25, 0.25, 0.25}, {0.6, 0.1, 0.05}};
     case Shape::wedge6:
     case Shape::wedge15: return {{0.1, 0.2, -0.7}, {0.3, 0.3, 0.1}, {0.6, 0.1, 0.8}};
     case Shape::hex8: return {{0.1, -0.2, 0.3}, {-0.7, 0.5, -0.9}, {0.8, 0.85, 0.05}};
     case Shape::tri3:
-    case Shape::tri6: return {{0.1, 0.2, 0}, {0.3, 0.3, 0}, {0.7, 0.1, 0}};
+    case Shape::tri6:
+    case Shape::tri7: return {{0.1, 0.2, 0}, {0.3, 0.3, 0}, {0.7, 0.1, 0}};
     case Shape::quad4:
     case Shape::quad8: return {{0.1, -0.2, 0}, {-0.7, 0.5, 0}, {0.8, 0.85, 0}};
   }

@@ -10,7 +10,7 @@ using namespace roadvib::codegen::elements;
 using GiNaC::ex;
 
 ElementDef tri3() {
-  return {"tri3", "test triangle", Family::triangle, 1, {{0, 0}, {1, 0}, {0, 1}}, {1 - xi(0) - xi(1), xi(0), xi(1)}, true};
+  return {"tri3", "test triangle", Family::triangle, 1, {{0, 0}, {1, 0}, {0, 1}}, {1 - xi(0) - xi(1), xi(0), xi(1)}, true, {}};
 }
 
 bool mentions(const std::vector<std::string>& errors, const std::string& what) {

@@ -14,7 +14,7 @@ namespace {
 using namespace roadvib::fem;
 using roadvib::fem::test::nodes_under;
 
-constexpr Shape kFaces[] = {Shape::tri3, Shape::tri6, Shape::quad4, Shape::quad8};
+constexpr Shape kFaces[] = {Shape::tri3, Shape::tri6, Shape::quad4, Shape::quad8, Shape::tri7};
 
 // A flat face: reference (xi, eta) -> origin + xi e1 + eta e2 with e1, e2 in a tilted plane (affine, so
 // triangles stay triangles and squares become parallelograms); area = measure |e1 x e2|.
@@ -55,18 +55,20 @@ TEST(Faces, TractionLoads) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int a = 0; a < k.n_nodes; ++a) sum += Eigen::Vector3d(f[3 * a], f[3 * a + 1], f[3 * a + 2]);
     EXPECT_LT((sum - t * A).norm(), 1e-12 * t.norm() * A);
-    const int corners = s == Shape::tri3 || s == Shape::tri6 ? 3 : 4;
+    const int corners = s == Shape::tri3 || s == Shape::tri6 || s == Shape::tri7 ? 3 : 4;
     double corner = 0, mid = 0;  // expected share of t A per corner and per mid-edge node
     switch (s) {
       case Shape::tri3: corner = 1.0 / 3.0; break;
       case Shape::tri6: corner = 0.0, mid = 1.0 / 3.0; break;
       case Shape::quad4: corner = 0.25; break;
       case Shape::quad8: corner = -1.0 / 12.0, mid = 1.0 / 3.0; break;
+      case Shape::tri7: corner = 1.0 / 20.0, mid = 2.0 / 15.0; break;  // the nodal weights over the area
       default: break;
     }
-    for (int a = 0; a < k.n_nodes; ++a)
-      for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(f[3 * a + i], (a < corners ? corner : mid) * t[i] * A, 1e-12 * t.norm() * A) << "node " << a;
+    for (int a = 0; a < k.n_nodes; ++a) {
+      const double share = s == Shape::tri7 && a == 6 ? 9.0 / 20.0 : (a < corners ? corner : mid);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(f[3 * a + i], share * t[i] * A, 1e-12 * t.norm() * A) << "node " << a;
+    }
   }
 }
 

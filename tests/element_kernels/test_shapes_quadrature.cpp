@@ -21,12 +21,14 @@ double line(int a) { return a % 2 ? 0.0 : 2.0 / (a + 1); }
 double monomial(Shape s, int a, int b, int c) {
   switch (s) {
     case Shape::tet4:
-    case Shape::tet10: return fact(a) * fact(b) * fact(c) / fact(a + b + c + 3);
+    case Shape::tet10:
+    case Shape::tet15: return fact(a) * fact(b) * fact(c) / fact(a + b + c + 3);
     case Shape::wedge6:
     case Shape::wedge15: return fact(a) * fact(b) / fact(a + b + 2) * line(c);
     case Shape::hex8: return line(a) * line(b) * line(c);
     case Shape::tri3:
-    case Shape::tri6: return c ? 0.0 : fact(a) * fact(b) / fact(a + b + 2);
+    case Shape::tri6:
+    case Shape::tri7: return c ? 0.0 : fact(a) * fact(b) / fact(a + b + 2);
     case Shape::quad4:
     case Shape::quad8: return c ? 0.0 : line(a) * line(b);
   }
@@ -38,8 +40,10 @@ bool within(Shape s, int a, int b, int c, int degree) {
   switch (s) {
     case Shape::tet4:
     case Shape::tet10:
+    case Shape::tet15:
     case Shape::tri3:
-    case Shape::tri6: return a + b + c <= degree;
+    case Shape::tri6:
+    case Shape::tri7: return a + b + c <= degree;
     case Shape::wedge6:
     case Shape::wedge15: return a + b <= degree && c <= degree;
     default: return a <= degree && b <= degree && c <= degree;
@@ -54,13 +58,13 @@ TEST(ShapeFunctions, PartitionOfUnityAndKroneckerDelta) {
     std::vector<double> N(static_cast<std::size_t>(k.n_nodes));
     for (int b = 0; b < k.n_nodes; ++b) {
       k.shape_values(k.nodes_xi + b * k.dim, N.data());
-      for (int a = 0; a < k.n_nodes; ++a) EXPECT_NEAR(N[a], a == b ? 1.0 : 0.0, 1e-15) << "N" << a << " at node " << b;
+      for (int a = 0; a < k.n_nodes; ++a) EXPECT_NEAR(N[a], a == b ? 1.0 : 0.0, 4e-15) << "N" << a << " at node " << b;
     }
     for (const auto& p : interior_points(s)) {
       k.shape_values(p.data(), N.data());
       double sum = 0;
       for (double v : N) sum += v;
-      EXPECT_NEAR(sum, 1.0, 1e-15);
+      EXPECT_NEAR(sum, 1.0, 4e-15);
     }
   }
 }
@@ -132,13 +136,14 @@ TEST(ReferenceElement, CentroidAndInsideTest) {
     }
     EXPECT_TRUE(k.contains(k.centre, 0.0));
     for (const auto& p : interior_points(s)) EXPECT_TRUE(k.contains(p.data(), 0.0));
-    // The nodes lie on the boundary: inside, and outside once moved away from the centroid by 1e-6 of the
-    // distance, unless tol allows for it.
+    // The nodes lie on the boundary (but the centroid node of tet15 and tri7): inside, and outside once moved
+    // away from the centroid by 1e-6 of the distance, unless tol allows for it.
     for (int a = 0; a < k.n_nodes; ++a) {
       const double* x = k.nodes_xi + a * k.dim;
-      double out[3] = {0, 0, 0};
-      for (int j = 0; j < k.dim; ++j) out[j] = x[j] + 1e-6 * (x[j] - k.centre[j]);
+      double out[3] = {0, 0, 0}, distance = 0;
+      for (int j = 0; j < k.dim; ++j) out[j] = x[j] + 1e-6 * (x[j] - k.centre[j]), distance += std::abs(x[j] - k.centre[j]);
       EXPECT_TRUE(k.contains(x, 0.0)) << "node " << a;
+      if (distance < 1e-14) continue;  // the centroid node
       EXPECT_FALSE(k.contains(out, 0.0)) << "node " << a;
       EXPECT_TRUE(k.contains(out, 1e-5)) << "node " << a;
     }

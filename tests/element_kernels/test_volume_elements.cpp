@@ -37,7 +37,8 @@ struct Distorted {
 Distorted distorted(const ElementKernel& k) {
   switch (k.shape) {
     case Shape::tet4:
-    case Shape::tet10: {
+    case Shape::tet10:
+    case Shape::tet15: {
       auto f = [](const double* p) {
         auto x = affine(p);
         return std::array<double, 3>{x[0] + 0.3 * x[1] * x[1], x[1] + 0.2 * x[2] * x[2], x[2]};

@@ -47,10 +47,16 @@ class SymArray {
   std::vector<symbol> s_;
 };
 
-// A constant: exact if rational, else the nearest double (the printer writes its shortest literal).
+// A constant: exact if a rational of small terms, else the nearest double (the printer writes its shortest
+// literal); rationals of large terms (at the binary points of the collapsed rules) are rounded once.
 ex constant(const ex& v) {
   const ex e = v.expand();
-  if (GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_rational()) return e;
+  if (GiNaC::is_a<numeric>(e) && GiNaC::ex_to<numeric>(e).is_rational()) {
+    const numeric& r = GiNaC::ex_to<numeric>(e);
+    const numeric big(1LL << 53);
+    if (abs(r.numer()) < big && r.denom() < big) return e;
+    return ex(numeric(r.to_double()));
+  }
   const ex f = e.evalf();
   if (!GiNaC::is_a<numeric>(f) || !GiNaC::ex_to<numeric>(f).is_real())
     throw std::runtime_error("fem codegen: not a real constant: " + [&] {
@@ -154,10 +160,19 @@ class Emitter {
     count("shape_values", shape_values(fn));
     count("shape_gradients", shape_gradients(fn));
     count("contains", contains(fn));
-    if (dim_ == 3) {
+    if (dim_ == 3 && tabulated()) {
+      tabulated_helpers(fn);
+      count("stiffness", t_stiffness(fn));
+      count("mass", t_mass(fn));
+      if (e_.lumped) throw std::runtime_error("fem codegen: " + e_.name + ": row-sum lumping of a tabulated element");
+      if (!e_.nodal_weights.empty()) count("mass_nodal", t_mass_nodal(fn));
+      count("jacobian_determinants", t_jacobian_determinants(fn));
+      count("volume", t_volume(fn));
+    } else if (dim_ == 3) {
       count("stiffness", stiffness(fn));
       count("mass", mass(fn));
       if (e_.lumped) count("mass_lumped", mass_lumped(fn));
+      if (!e_.nodal_weights.empty()) count("mass_nodal", mass_nodal(fn));
       count("jacobian_determinants", jacobian_determinants(fn));
       count("volume", volume(fn));
     } else {
@@ -193,6 +208,26 @@ class Emitter {
     };
     rule_tables(stiff_rule_, "Stiffness");
     rule_tables(mass_rule_, "Mass");
+    if (!e_.nodal_weights.empty()) {
+      std::vector<double> w;
+      for (const auto& x : e_.nodal_weights) w.push_back(to_double(x));
+      c << table("kNodalW", w);
+    }
+    if (dim_ == 3 && tabulated()) {
+      // The shape functions and their gradients at the rules' points and at the nodes, [point][node]([k]).
+      auto values = [&](const std::vector<std::vector<ex>>& pts, bool gradients) {
+        std::vector<double> v;
+        for (const auto& pt : pts)
+          for (int a = 0; a < n_; ++a)
+            if (gradients)
+              for (int kk = 0; kk < 3; ++kk) v.push_back(to_double(dN_at(a, kk, pt)));
+            else
+              v.push_back(to_double(at(e_.N[a], pt)));
+        return v;
+      };
+      c << table("kStiffnessDN", values(stiff_rule_.points, true)) << table("kMassN", values(mass_rule_.points, false))
+        << table("kMassDN", values(mass_rule_.points, true)) << table("kNodesDN", values(e_.nodes, true));
+    }
     c << "\n" << fn.str() << "}  // namespace\n\n";
     auto rule_ref = [](const Rule& r, const std::string& tag) {
       if (r.points.empty()) return std::string("{0, 0, nullptr, nullptr}");
@@ -204,7 +239,8 @@ class Emitter {
       << "\", " << dim_ << ", " << n_ << ", " << e_.order << ", kNodes, kCentre,\n    "
       << rule_ref(stiff_rule_, "Stiffness") << ", " << rule_ref(mass_rule_, "Mass")
       << ",\n    shape_values, shape_gradients, contains,\n    " << f(vol, "stiffness") << ", " << f(vol, "mass") << ", "
-      << f(vol && e_.lumped, "mass_lumped") << ", " << f(vol, "jacobian_determinants") << ", " << f(vol, "volume") << ",\n    " << f(!vol, "traction_load") << ", " << f(!vol, "dashpot") << ", "
+      << f(vol && e_.lumped, "mass_lumped") << ", " << f(vol && !e_.nodal_weights.empty(), "mass_nodal") << ", "
+      << f(!e_.nodal_weights.empty(), "kNodalW") << ", " << f(vol, "jacobian_determinants") << ", " << f(vol, "volume") << ",\n    " << f(!vol, "traction_load") << ", " << f(!vol, "dashpot") << ", "
       << f(!vol && e_.lumped, "dashpot_lumped") << ", " << f(!vol, "area") << "};\n\n"
       << "}  // namespace roadvib::fem::generated\n";
     k.source = c.str();
@@ -370,6 +406,77 @@ class Emitter {
     return ops;
   }
 
+  // Tabulated kernels: elements whose unrolled code would be too large to compile in reasonable time
+  // (nodes x points of both rules above kTabulateLimit) loop over tables of dN and N at the rules' points
+  // instead: the same formulas as the unrolled kernels, J = sum_a dN_a X_a, adj J by cyclic cofactors,
+  // h = adj^T dN (det J dN/dx) and the node-pair B^T D B accumulation.
+  static constexpr long kTabulateLimit = 2000;
+  bool tabulated() const {
+    return static_cast<long>(n_) * static_cast<long>(stiff_rule_.points.size() + mass_rule_.points.size()) > kTabulateLimit;
+  }
+  void tabulated_helpers(std::ostream& s) const {
+    s << "// J[3i + k] = sum_a dN[3a + k] X[3a + i]; returns det J, adj = det J J^-1 (cyclic cofactors).\n"
+      << "double jacobian_adjugate(const double* dN, const double* X, double* adj) {\n"
+      << "  double J[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};\n"
+      << "  for (int a = 0; a < " << n_ << "; ++a)\n    for (int i = 0; i < 3; ++i)\n      for (int k = 0; k < 3; ++k) J[3 * i + k] += dN[3 * a + k] * X[3 * a + i];\n"
+      << "  for (int k = 0; k < 3; ++k)\n    for (int i = 0; i < 3; ++i) {\n"
+      << "      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, k1 = (k + 1) % 3, k2 = (k + 2) % 3;\n"
+      << "      adj[3 * k + i] = J[3 * i1 + k1] * J[3 * i2 + k2] - J[3 * i1 + k2] * J[3 * i2 + k1];\n    }\n"
+      << "  return J[0] * adj[0] + J[1] * adj[3] + J[2] * adj[6];\n}\n\n";
+  }
+  long t_stiffness(std::ostream& s) const {
+    const int m = 3 * n_;
+    const auto nq = stiff_rule_.points.size();
+    s << "void stiffness(const double* X, double lambda_Pa, double mu_Pa, double* Ke) {\n"
+      << "  for (int r = 0; r < " << m * m << "; ++r) Ke[r] = 0.0;\n"
+      << "  for (int q = 0; q < " << nq << "; ++q) {\n"
+      << "    const double* dN = kStiffnessDN + q * " << 3 * n_ << ";\n    double adj[9];\n"
+      << "    const double det = jacobian_adjugate(dN, X, adj);\n    double h[" << m << "];\n"
+      << "    for (int a = 0; a < " << n_ << "; ++a)\n      for (int i = 0; i < 3; ++i)\n"
+      << "        h[3 * a + i] = dN[3 * a] * adj[i] + dN[3 * a + 1] * adj[3 + i] + dN[3 * a + 2] * adj[6 + i];\n"
+      << "    const double c = kStiffnessW[q] / std::abs(det), cl = c * lambda_Pa, cm = c * mu_Pa;\n"
+      << "    for (int a = 0; a < " << n_ << "; ++a)\n      for (int b = a; b < " << n_ << "; ++b) {\n"
+      << "        const double* ha = h + 3 * a;\n        const double* hb = h + 3 * b;\n"
+      << "        const double dot = cm * (ha[0] * hb[0] + ha[1] * hb[1] + ha[2] * hb[2]);\n"
+      << "        for (int i = 0; i < 3; ++i)\n          for (int j = 0; j < 3; ++j)\n"
+      << "            Ke[(3 * a + i) * " << m << " + 3 * b + j] += cl * ha[i] * hb[j] + cm * ha[j] * hb[i] + (i == j ? dot : 0.0);\n"
+      << "      }\n  }\n"
+      << "  for (int r = 1; r < " << m << "; ++r)\n    for (int c = 0; c < r; ++c) Ke[r * " << m << " + c] = Ke[c * " << m << " + r];\n}\n\n";
+    return static_cast<long>(nq) * (n_ * 27 + 30 + n_ * 15 + static_cast<long>(n_ * (n_ + 1) / 2) * 60);
+  }
+  long t_mass(std::ostream& s) const {
+    const int m = 3 * n_;
+    const auto nq = mass_rule_.points.size();
+    s << "void mass(const double* X, double rho_kg_m3, double* Me) {\n"
+      << "  double mab[" << n_ * n_ << "] = {};\n"
+      << "  for (int q = 0; q < " << nq << "; ++q) {\n    double adj[9];\n"
+      << "    const double sq = rho_kg_m3 * kMassW[q] * std::abs(jacobian_adjugate(kMassDN + q * " << 3 * n_ << ", X, adj));\n"
+      << "    const double* N = kMassN + q * " << n_ << ";\n"
+      << "    for (int a = 0; a < " << n_ << "; ++a)\n      for (int b = 0; b < " << n_ << "; ++b) mab[a * " << n_ << " + b] += sq * N[a] * N[b];\n  }\n"
+      << "  for (int r = 0; r < " << m * m << "; ++r) Me[r] = 0.0;\n"
+      << "  for (int a = 0; a < " << n_ << "; ++a)\n    for (int b = 0; b < " << n_ << "; ++b)\n"
+      << "      for (int i = 0; i < 3; ++i) Me[(3 * a + i) * " << m << " + 3 * b + i] = mab[a * " << n_ << " + b];\n}\n\n";
+    return static_cast<long>(nq) * (n_ * 27 + 30 + 2 * n_ * n_);
+  }
+  long t_mass_nodal(std::ostream& s) const {
+    s << "void mass_nodal(const double* X, double rho_kg_m3, double* ml) {\n"
+      << "  for (int a = 0; a < " << n_ << "; ++a) {\n    double adj[9];\n"
+      << "    ml[a] = rho_kg_m3 * kNodalW[a] * std::abs(jacobian_adjugate(kNodesDN + a * " << 3 * n_ << ", X, adj));\n  }\n}\n\n";
+    return static_cast<long>(n_) * (n_ * 27 + 33);
+  }
+  long t_jacobian_determinants(std::ostream& s) const {
+    s << "void jacobian_determinants(const double* X, double* det) {\n"
+      << "  for (int q = 0; q < " << mass_rule_.points.size() << "; ++q) {\n    double adj[9];\n"
+      << "    det[q] = jacobian_adjugate(kMassDN + q * " << 3 * n_ << ", X, adj);\n  }\n}\n\n";
+    return static_cast<long>(mass_rule_.points.size()) * (n_ * 27 + 30);
+  }
+  long t_volume(std::ostream& s) const {
+    s << "double volume(const double* X) {\n  double v = 0.0;\n"
+      << "  for (int q = 0; q < " << mass_rule_.points.size() << "; ++q) {\n    double adj[9];\n"
+      << "    v += kMassW[q] * jacobian_adjugate(kMassDN + q * " << 3 * n_ << ", X, adj);\n  }\n  return v;\n}\n\n";
+    return static_cast<long>(mass_rule_.points.size()) * (n_ * 27 + 32);
+  }
+
   // double s[nq]: w_q |det J_q| (or signed) at the mass rule's points.
   long measures(std::ostream& s, bool absolute) {
     const std::size_t nq = mass_rule_.points.size();
@@ -439,6 +546,21 @@ class Emitter {
     for (int a = 0; a < n_; ++a)
       o.push_back({"ml[" + str(a) + "]", "=", rho_ * weighted([&](std::size_t q) { return N_at(a, q); })});
     ops += block(s, "  ", names_, o);
+    s << "}\n\n";
+    return ops;
+  }
+  // m_a = rho w_a |det J| at node a (the nodal rule's weight w_a).
+  long mass_nodal(std::ostream& s) {
+    s << "void mass_nodal(const double* X, double rho_kg_m3, double* ml) {\n";
+    long ops = 0;
+    for (int a = 0; a < n_; ++a) {
+      s << "  {  // node " << a << ", w = " << shortest_double(to_double(e_.nodal_weights[a])) << "\n";
+      ops += jacobian(s, "    ", e_.nodes[a]);
+      s << "    double det;\n";
+      ops += block(s, "    ", names_, {{"det", "=", det_of_J()}});
+      s << "    ml[" << a << "] = rho_kg_m3 * " << shortest_double(to_double(e_.nodal_weights[a])) << " * std::abs(det);\n  }\n";
+      ops += 3;
+    }
     s << "}\n\n";
     return ops;
   }
@@ -624,6 +746,21 @@ std::vector<std::string> check_definition(const ElementDef& e) {
   };
   check(em.mass_rule(), em.mass_degree(), "mass");
   if (dim == 3) check(em.stiffness_rule(), em.stiffness_degree(), "stiffness");
+  if (!e.nodal_weights.empty()) {
+    // The nodal rule (Geevers, Mulder & van der Vegt 2018, conditions of section 3): positive weights,
+    // exact for every shape function and for every polynomial of total degree 2 order - 1 (simplices).
+    if (e.nodal_weights.size() != e.nodes.size()) return {who + "one nodal weight per node"};
+    if (e.family != Family::triangle && e.family != Family::tetrahedron)
+      return {who + "nodal weights are checked on simplices only"};
+    Rule nodal;
+    nodal.points = e.nodes, nodal.weights = e.nodal_weights;
+    for (std::size_t a = 0; a < e.nodes.size(); ++a) {
+      if (!(e.nodal_weights[a].evalf() > 0)) err.push_back(who + "nodal weight " + std::to_string(a) + " is not positive");
+      if (!(e.nodal_weights[a] - integrate_exact(e.family, e.N[a])).expand().is_zero())
+        err.push_back(who + "nodal weight " + std::to_string(a) + " is not the integral of N" + std::to_string(a));
+    }
+    check(nodal, {2 * e.order - 1, 0}, "nodal");
+  }
   return err;
 }
 

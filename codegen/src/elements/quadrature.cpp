@@ -2,6 +2,8 @@
 #include "roadvib/codegen/elements/quadrature.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace roadvib::codegen::elements {
@@ -45,6 +47,71 @@ Line gauss_for(int degree) {
   throw std::runtime_error("quadrature: no Gauss rule of degree " + std::to_string(degree));
 }
 
+// The exact rational value of a double (its binary fraction m 2^e): arithmetic on such points stays exact,
+// so that the generated constants do not depend on the order in which GiNaC sums floating-point terms.
+ex exact_binary(double x) {
+  int e = 0;
+  const double f = std::frexp(x, &e);  // x = f 2^e, 0.5 <= |f| < 1
+  const auto m = static_cast<long long>(std::ldexp(f, 53));
+  return numeric(m) * GiNaC::pow(numeric(2), e - 53);
+}
+
+// Gauss-Legendre with n points on [0, 1], in long double: the roots of P_n by Newton's iteration from
+// Tricomi's estimate cos(pi (k - 1/4) / (n + 1/2)), weights 2 / ((1 - x^2) P_n'(x)^2) (Abramowitz & Stegun
+// 25.4.29), mapped from [-1, 1]. Accurate to the last bits of a double.
+Line gauss_unit_numeric(int n) {
+  Line l;
+  l.degree = 2 * n - 1;
+  for (int k = 1; k <= n; ++k) {
+    long double x = std::cos(std::numbers::pi_v<long double> * (k - 0.25L) / (n + 0.5L)), dp = 0;
+    for (int it = 0; it < 100; ++it) {
+      long double p0 = 1, p1 = x;
+      for (int m = 2; m <= n; ++m) {
+        const long double p2 = ((2 * m - 1) * x * p1 - (m - 1) * p0) / m;
+        p0 = p1, p1 = p2;
+      }
+      dp = n * (x * p1 - p0) / (x * x - 1);
+      const long double dx = p1 / dp;
+      x -= dx;
+      if (std::abs(dx) < 1e-19L) break;
+    }
+    const long double w = 2 / ((1 - x * x) * dp * dp);
+    l.x.push_back(exact_binary(static_cast<double>((1 - x) / 2)));  // ascending on [0, 1]
+    l.w.push_back(exact_binary(static_cast<double>(w / 2)));
+  }
+  return l;
+}
+
+// Collapsed (Stroud's conical product) rules for the simplices beyond the closed forms: the unit square or
+// cube mapped onto the simplex, x = u, y = (1 - u) v (, z = (1 - u)(1 - v) w), Jacobian (1 - u) (, (1 - u)^2
+// (1 - v)), Gauss-Legendre on each axis (Stroud 1971, section 2.7). A polynomial of total degree d becomes
+// one of degree d + dim - 1 in u, so n = ceil((d + dim) / 2) points per axis are exact; weights positive.
+// The points and weights are the exact rationals of the axes' doubles.
+Rule collapsed_simplex(int dim, int degree) {
+  const int n = (degree + dim + 1) / 2;
+  const Line g = gauss_unit_numeric(n);
+  Rule r;
+  r.degree = 2 * n - dim;
+  for (std::size_t i = 0; i < g.x.size(); ++i)
+    for (std::size_t j = 0; j < g.x.size(); ++j) {
+      const ex u = g.x[i], v = g.x[j];
+      if (dim == 2) {
+        r.points.push_back({u, (1 - u) * v});
+        r.weights.push_back(g.w[i] * g.w[j] * (1 - u));
+        continue;
+      }
+      for (std::size_t k = 0; k < g.x.size(); ++k) {
+        const ex w = g.x[k];
+        r.points.push_back({u, (1 - u) * v, (1 - u) * (1 - v) * w});
+        r.weights.push_back(g.w[i] * g.w[j] * g.w[k] * (1 - u) * (1 - u) * (1 - v));
+      }
+    }
+  for (auto& p : r.points)
+    for (auto& x : p) x = x.expand();
+  for (auto& w : r.weights) w = w.expand();
+  return r;
+}
+
 Rule triangle(int degree) {
   Rule r;
   if (degree <= 1) {
@@ -66,7 +133,7 @@ Rule triangle(int degree) {
                 {a2, a2}, {1 - 2 * a2, a2}, {a2, 1 - 2 * a2}};
     r.weights = {numeric(9, 80), w1, w1, w1, w2, w2, w2};
   } else {
-    throw std::runtime_error("quadrature: no triangle rule of degree " + std::to_string(degree));
+    return collapsed_simplex(2, degree);
   }
   return r;
 }
@@ -102,7 +169,7 @@ Rule tetrahedron(int degree) {
     tet_orbit(r, {{b, b, c, c}, {b, c, b, c}, {b, c, c, b}, {c, b, b, c}, {c, b, c, b}, {c, c, b, b}},
               numeric(0.00709100346284691107));
   } else {
-    throw std::runtime_error("quadrature: no tetrahedron rule of degree " + std::to_string(degree));
+    return collapsed_simplex(3, degree);
   }
   return r;
 }

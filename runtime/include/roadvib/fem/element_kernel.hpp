@@ -6,7 +6,10 @@
 //   wedge6/15     (xi, eta) in the unit triangle, zeta in [-1, 1]; corners 0-2 at zeta = -1, 3-5 at zeta = +1,
 //                 wedge15 mid-edges 01 12 20 34 45 53 03 14 25;
 //   hex8          [-1, 1]^3, 0-3 at zeta = -1 counter-clockwise, 4-7 above them;
-//   tri3/tri6     the unit triangle, tri6 mid-edges 01 12 20; quad4/quad8 [-1, 1]^2, quad8 mid-edges 01 12 23 30.
+//   tri3/tri6     the unit triangle, tri6 mid-edges 01 12 20; quad4/quad8 [-1, 1]^2, quad8 mid-edges 01 12 23 30;
+//   tet15         tet10's nodes, then the face centroids of faces 013 123 203 021 (the mesh's local faces),
+//                 then the centroid: the mass-lumped P2+ tetrahedron (P2 with face and interior bubbles);
+//   tri7          tri6's nodes, then the centroid: the mass-lumped P2+ triangle (P2 with the bubble), tet15's face.
 // A volume element whose nodes follow these orders in physical space has det J > 0.
 //
 // Arrays: nodal coordinates X[3a + i] (node a, direction i); element matrices 3n x 3n, row-major,
@@ -15,9 +18,10 @@
 
 namespace roadvib::fem {
 
-enum class Shape { tet4, tet10, wedge6, wedge15, hex8, tri3, tri6, quad4, quad8 };
-inline constexpr Shape kAllShapes[] = {Shape::tet4,  Shape::tet10, Shape::wedge6, Shape::wedge15, Shape::hex8,
-                                       Shape::tri3,  Shape::tri6,  Shape::quad4,  Shape::quad8};
+enum class Shape { tet4, tet10, wedge6, wedge15, hex8, tri3, tri6, quad4, quad8, tet15, tri7 };
+inline constexpr Shape kAllShapes[] = {Shape::tet4, Shape::tet10, Shape::wedge6, Shape::wedge15,
+                                       Shape::hex8, Shape::tri3,  Shape::tri6,   Shape::quad4,
+                                       Shape::quad8, Shape::tet15, Shape::tri7};
 
 /// A quadrature rule on the reference element: xi[q * dim + k], weights w[q] (they sum to the reference
 /// measure: 1/6, 1, 8, 1/2, 4 for tetrahedron, wedge, hexahedron, triangle, quadrilateral).
@@ -35,7 +39,7 @@ struct ElementKernel {
   const char* name;         ///< "tet4", ...
   int dim;                  ///< 3 volume element, 2 face element (embedded in 3D)
   int n_nodes;
-  int order;                ///< polynomial order p of the shape functions (1 or 2)
+  int order;                ///< polynomial order p of the complete polynomials the shape functions span (1 or 2)
   const double* nodes_xi;   ///< reference nodes, n_nodes x dim
   const double* centre;     ///< centroid of the reference element, dim values
   /// Rules exact on affine (straight-sided, flat) elements: stiffness for dN_a dN_b, mass for N_a N_b.
@@ -57,6 +61,12 @@ struct ElementKernel {
   /// Row-sum lumped mass per node (the same for x, y, z), ml[n_nodes]; null where row-sum lumping is
   /// not positive: tet10 (vertex masses -rho V/20), wedge15.
   void (*mass_lumped)(const double* X, double rho_kg_m3, double* ml);
+  /// Mass lumped by the nodal quadrature (tet15): ml[a] = rho w_a |det J(node a)|, positive, summing to
+  /// rho V on an affine element, with the optimal convergence of the consistent mass (Geevers, Mulder and
+  /// van der Vegt, SIAM J. Sci. Comput. 40(5), A2830, 2018); null without a nodal rule.
+  void (*mass_nodal)(const double* X, double rho_kg_m3, double* ml);
+  /// The nodal rule's weights w_a on the reference element (tet15, tri7), n_nodes values; null without one.
+  const double* nodal_weights;
   /// det J at each point of mass_rule, det[mass_rule.n_points] (signed; volume = sum_q w_q det[q]).
   void (*jacobian_determinants)(const double* X, double* det);
   /// Signed volume sum_q w det J over mass_rule (negative for an inverted element) [m^3].
