@@ -198,9 +198,32 @@ ElementDef tet15() {
   return e;
 }
 
+// The 21-node P2+ prism of the shell: tri7 in (xi, eta) times the 3-point Gauss-Lobatto-Legendre Lagrange
+// basis in zeta (-1, 0, 1), so that its triangular faces are tet15's tri7 and its nodal rule is the product
+// of tri7's and Lobatto's (1/3, 4/3, 1/3): exact for cubics in (xi, eta) times cubics in zeta. Nodes in
+// VTK's 21-point Lagrange wedge order: wedge15's, the bottom and top centroids, the centres of the
+// quadrilateral faces 0143, 1254, 2035, the centroid.
+ElementDef wedge21() {
+  ElementDef e{"wedge21", "21-node mass-lumped P2+ prism (tri7 x 3 Gauss-Lobatto-Legendre points)", Family::wedge, 2, {}, {}, false, {}};
+  const ElementDef t = tri7();
+  const ex z = xi(2);
+  const ex G[3] = {z * (z - 1) / 2, 1 - z * z, z * (z + 1) / 2};  // at zeta = -1, 0, 1
+  const ex Gz[3] = {-1, 0, 1};
+  const ex Gw[3] = {numeric(1, 3), numeric(4, 3), numeric(1, 3)};
+  // (triangle node, zeta level) per prism node.
+  const int order[21][2] = {{0, 0}, {1, 0}, {2, 0}, {0, 2}, {1, 2}, {2, 2}, {3, 0}, {4, 0}, {5, 0}, {3, 2}, {4, 2},
+                            {5, 2}, {0, 1}, {1, 1}, {2, 1}, {6, 0}, {6, 2}, {3, 1}, {4, 1}, {5, 1}, {6, 1}};
+  for (const auto& [i, k] : order) {
+    e.nodes.push_back({t.nodes[std::size_t(i)][0], t.nodes[std::size_t(i)][1], Gz[k]});
+    e.N.push_back(t.N[std::size_t(i)] * G[k]);
+    e.nodal_weights.push_back(t.nodal_weights[std::size_t(i)] * Gw[k]);
+  }
+  return e;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   return roadvib::codegen::elements::generate_main(
-      argc, argv, {tet4(), tet10(), wedge6(), wedge15(), hex8(), tri3(), tri6(), quad4(), quad8(), tet15(), tri7()});
+      argc, argv, {tet4(), tet10(), wedge6(), wedge15(), hex8(), tri3(), tri6(), quad4(), quad8(), tet15(), tri7(), wedge21()});
 }

@@ -1,9 +1,9 @@
 # Tests of the generated finite element kernels (elements/kernels.cpp -> roadvib_element_kernels).
 # Shape functions and quadrature; volume elements (stiffness, mass, volume, lumping, the hand-written
-# Eigen loop as cross-check); face elements (areas, tractions, dashpots); the mass-lumped P2+ tetrahedron
+# Eigen loop as cross-check); face elements (areas, tractions, dashpots); the mass-lumped P2+ tetrahedron and prism
 # (nodal rule, patch test, energy, a closed-form mode).
 roadvib_add_gtest(test_element_kernels
-  SOURCES test_shapes_quadrature.cpp test_volume_elements.cpp test_face_elements.cpp test_mass_lumped_tet15.cpp
+  SOURCES test_shapes_quadrature.cpp test_volume_elements.cpp test_face_elements.cpp test_mass_lumped_elements.cpp
   LIBS roadvib_element_kernels Eigen3::Eigen
   LABELS fem)
 

@@ -46,7 +46,8 @@ inline double reference_measure(Shape s) {
     case Shape::tet10:
     case Shape::tet15: return 1.0 / 6.0;
     case Shape::wedge6:
-    case Shape::wedge15: return 1.0;
+    case Shape::wedge15:
+    case Shape::wedge21: return 1.0;
     case Shape::hex8: return 8.0;
     case Shape::tri3:
     case Shape::tri6:
@@ -64,7 +65,8 @@ inline std::vector<std::array<double, 3>> interior_points(Shape s) {
     case Shape::tet10:
     case Shape::tet15: return {{0.1, 0.2, 0.3}, {0.25, 0.25, 0.25}, {0.6, 0.1, 0.05}};
     case Shape::wedge6:
-    case Shape::wedge15: return {{0.1, 0.2, -0.7}, {0.3, 0.3, 0.1}, {0.6, 0.1, 0.8}};
+    case Shape::wedge15:
+    case Shape::wedge21: return {{0.1, 0.2, -0.7}, {0.3, 0.3, 0.1}, {0.6, 0.1, 0.8}};
     case Shape::hex8: return {{0.1, -0.2, 0.3}, {-0.7, 0.5, -0.9}, {0.8, 0.85, 0.05}};
     case Shape::tri3:
     case Shape::tri6:

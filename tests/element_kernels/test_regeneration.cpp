@@ -37,7 +37,7 @@ TEST(FemKernelRegeneration, ByteIdentical) {
     EXPECT_EQ(a.find("std::pow("), std::string::npos);
     ++files;
   }
-  EXPECT_EQ(files, 13);  // 11 shapes, element_kernels.hpp, registry.cpp
+  EXPECT_EQ(files, 14);  // 12 shapes, element_kernels.hpp, registry.cpp
   fs::remove_all(base);
 }
 

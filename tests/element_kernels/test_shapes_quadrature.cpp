@@ -24,7 +24,8 @@ double monomial(Shape s, int a, int b, int c) {
     case Shape::tet10:
     case Shape::tet15: return fact(a) * fact(b) * fact(c) / fact(a + b + c + 3);
     case Shape::wedge6:
-    case Shape::wedge15: return fact(a) * fact(b) / fact(a + b + 2) * line(c);
+    case Shape::wedge15:
+    case Shape::wedge21: return fact(a) * fact(b) / fact(a + b + 2) * line(c);
     case Shape::hex8: return line(a) * line(b) * line(c);
     case Shape::tri3:
     case Shape::tri6:
@@ -45,7 +46,8 @@ bool within(Shape s, int a, int b, int c, int degree) {
     case Shape::tri6:
     case Shape::tri7: return a + b + c <= degree;
     case Shape::wedge6:
-    case Shape::wedge15: return a + b <= degree && c <= degree;
+    case Shape::wedge15:
+    case Shape::wedge21: return a + b <= degree && c <= degree;
     default: return a <= degree && b <= degree && c <= degree;
   }
 }

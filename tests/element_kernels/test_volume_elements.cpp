@@ -66,8 +66,9 @@ Distorted distorted(const ElementKernel& k) {
       return {nodes_under(k, f), 3.0 * (h[0] + h[1] + h[2] + h[3]) / 4.0};
     }
     case Shape::wedge6:
-    case Shape::wedge15: {
-      const bool quad = k.shape == Shape::wedge15;
+    case Shape::wedge15:
+    case Shape::wedge21: {
+      const bool quad = k.shape != Shape::wedge6;
       auto q = [quad](double x, double y) { return 1.0 + 0.2 * x - 0.3 * y + (quad ? 0.25 * x * x + 0.1 * x * y - 0.2 * y * y : 0.0); };
       auto f = [&](const double* p) {
         const double x = 2.0 * p[0] + 0.5 * p[1], y = 1.5 * p[1];

@@ -748,10 +748,11 @@ std::vector<std::string> check_definition(const ElementDef& e) {
   if (dim == 3) check(em.stiffness_rule(), em.stiffness_degree(), "stiffness");
   if (!e.nodal_weights.empty()) {
     // The nodal rule (Geevers, Mulder & van der Vegt 2018, conditions of section 3): positive weights,
-    // exact for every shape function and for every polynomial of total degree 2 order - 1 (simplices).
+    // exact for every shape function and for every polynomial of total degree 2 order - 1 (simplices; on
+    // wedges that degree in (xi, eta) and in zeta).
     if (e.nodal_weights.size() != e.nodes.size()) return {who + "one nodal weight per node"};
-    if (e.family != Family::triangle && e.family != Family::tetrahedron)
-      return {who + "nodal weights are checked on simplices only"};
+    if (e.family != Family::triangle && e.family != Family::tetrahedron && e.family != Family::wedge)
+      return {who + "nodal weights are checked on simplices and wedges only"};
     Rule nodal;
     nodal.points = e.nodes, nodal.weights = e.nodal_weights;
     for (std::size_t a = 0; a < e.nodes.size(); ++a) {
@@ -759,7 +760,7 @@ std::vector<std::string> check_definition(const ElementDef& e) {
       if (!(e.nodal_weights[a] - integrate_exact(e.family, e.N[a])).expand().is_zero())
         err.push_back(who + "nodal weight " + std::to_string(a) + " is not the integral of N" + std::to_string(a));
     }
-    check(nodal, {2 * e.order - 1, 0}, "nodal");
+    check(nodal, {2 * e.order - 1, e.family == Family::wedge ? 2 * e.order - 1 : 0}, "nodal");
   }
   return err;
 }

@@ -9,7 +9,9 @@
 //   tri3/tri6     the unit triangle, tri6 mid-edges 01 12 20; quad4/quad8 [-1, 1]^2, quad8 mid-edges 01 12 23 30;
 //   tet15         tet10's nodes, then the face centroids of faces 013 123 203 021 (the mesh's local faces),
 //                 then the centroid: the mass-lumped P2+ tetrahedron (P2 with face and interior bubbles);
-//   tri7          tri6's nodes, then the centroid: the mass-lumped P2+ triangle (P2 with the bubble), tet15's face.
+//   tri7          tri6's nodes, then the centroid: the mass-lumped P2+ triangle (P2 with the bubble), tet15's face;
+//   wedge21       tri7 x the 3 Gauss-Lobatto-Legendre points in zeta: wedge15's nodes, the bottom and top
+//                 centroids, the centres of the quadrilateral faces 0143, 1254, 2035, the centroid.
 // A volume element whose nodes follow these orders in physical space has det J > 0.
 //
 // Arrays: nodal coordinates X[3a + i] (node a, direction i); element matrices 3n x 3n, row-major,
@@ -18,10 +20,10 @@
 
 namespace roadvib::fem {
 
-enum class Shape { tet4, tet10, wedge6, wedge15, hex8, tri3, tri6, quad4, quad8, tet15, tri7 };
-inline constexpr Shape kAllShapes[] = {Shape::tet4, Shape::tet10, Shape::wedge6, Shape::wedge15,
-                                       Shape::hex8, Shape::tri3,  Shape::tri6,   Shape::quad4,
-                                       Shape::quad8, Shape::tet15, Shape::tri7};
+enum class Shape { tet4, tet10, wedge6, wedge15, hex8, tri3, tri6, quad4, quad8, tet15, tri7, wedge21 };
+inline constexpr Shape kAllShapes[] = {Shape::tet4,  Shape::tet10, Shape::wedge6, Shape::wedge15,
+                                       Shape::hex8,  Shape::tri3,  Shape::tri6,   Shape::quad4,
+                                       Shape::quad8, Shape::tet15, Shape::tri7,   Shape::wedge21};
 
 /// A quadrature rule on the reference element: xi[q * dim + k], weights w[q] (they sum to the reference
 /// measure: 1/6, 1, 8, 1/2, 4 for tetrahedron, wedge, hexahedron, triangle, quadrilateral).
@@ -61,11 +63,11 @@ struct ElementKernel {
   /// Row-sum lumped mass per node (the same for x, y, z), ml[n_nodes]; null where row-sum lumping is
   /// not positive: tet10 (vertex masses -rho V/20), wedge15.
   void (*mass_lumped)(const double* X, double rho_kg_m3, double* ml);
-  /// Mass lumped by the nodal quadrature (tet15): ml[a] = rho w_a |det J(node a)|, positive, summing to
+  /// Mass lumped by the nodal quadrature (tet15, wedge21): ml[a] = rho w_a |det J(node a)|, positive, summing to
   /// rho V on an affine element, with the optimal convergence of the consistent mass (Geevers, Mulder and
   /// van der Vegt, SIAM J. Sci. Comput. 40(5), A2830, 2018); null without a nodal rule.
   void (*mass_nodal)(const double* X, double rho_kg_m3, double* ml);
-  /// The nodal rule's weights w_a on the reference element (tet15, tri7), n_nodes values; null without one.
+  /// The nodal rule's weights w_a on the reference element (tet15, tri7, wedge21), n_nodes values; null without one.
   const double* nodal_weights;
   /// det J at each point of mass_rule, det[mass_rule.n_points] (signed; volume = sum_q w_q det[q]).
   void (*jacobian_determinants)(const double* X, double* det);

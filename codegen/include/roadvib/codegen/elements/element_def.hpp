@@ -28,7 +28,8 @@ struct ElementDef {
   /// Mass lumping by nodal quadrature (empty: none): the weights of a rule whose points are the nodes,
   /// on the reference measure. The generator checks that they are positive, sum to the measure, integrate
   /// every shape function exactly (w_a = integral of N_a) and every polynomial of total degree 2 order - 1
-  /// (the conditions of Geevers, Mulder & van der Vegt 2018 for optimal convergence), and emits
+  /// (on wedges: that degree in (xi, eta) and in zeta; the conditions of Geevers, Mulder & van der Vegt 2018
+  /// for optimal convergence), and emits
   /// mass_nodal: m_a = rho w_a |det J(node a)|.
   std::vector<GiNaC::ex> nodal_weights;
 };

@@ -1,8 +1,8 @@
-// The mass-lumped P2+ tetrahedron (tet15) and triangle (tri7) from the code generator, against what the
-// element must satisfy independently of its code:
+// The mass-lumped P2+ elements from the code generator, the tetrahedron (tet15), its face (tri7) and the
+// prism (wedge21), against what an element must satisfy independently of its code:
 // - the nodal rule: positive weights, the reference measure, every shape function's integral, every
-//   cubic integrated exactly (so the lumped mass sums to rho V also on a quadratically curved element,
-//   whose det J is a cubic);
+//   cubic integrated exactly (so that tet15's lumped mass sums to rho V also on a quadratically curved
+//   element, whose det J is a cubic);
 // - the patch test on a mesh of distorted straight-sided elements (a linear field is reproduced exactly);
 // - energy conservation of the explicit central-difference scheme with the lumped mass on a free cube;
 // - the lowest compressional mode of a cube on rollers against its closed form omega = pi Cp / L, the
@@ -17,7 +17,7 @@
 #include <numbers>
 
 #include "geometry.hpp"
-#include "tet15_cube_mesh.hpp"
+#include "lumped_meshes.hpp"
 
 using namespace roadvib::fem;
 using namespace roadvib::fem::test;
@@ -25,6 +25,13 @@ using namespace roadvib::fem::test;
 namespace {
 
 double fact(int n) { return n <= 1 ? 1.0 : n * fact(n - 1); }
+double line(int a) { return a % 2 ? 0.0 : 2.0 / (a + 1); }
+
+/// The meshes of the two volume elements on the cube [0, L]^3, n cubes per side.
+LumpedMesh cube_mesh(Shape s, int n, double L, double jitter = 0) {
+  return s == Shape::tet15 ? tet15_cube(n, L, jitter) : wedge21_cube(n, L, jitter);
+}
+constexpr Shape kLumpedVolumes[] = {Shape::tet15, Shape::wedge21};
 
 // Young's modulus 1e8 Pa, nu 0.3, rho 2000: Lame constants.
 constexpr double kNu = 0.3, kE = 1e8, kRho = 2000;
@@ -32,8 +39,8 @@ constexpr double kLambda = kE * kNu / ((1 + kNu) * (1 - 2 * kNu)), kMu = kE / (2
 
 }  // namespace
 
-TEST(MassLumpedTet15, NodalRuleIsPositiveExactForCubicsAndForItsShapeFunctions) {
-  for (Shape s : {Shape::tet15, Shape::tri7}) {
+TEST(MassLumpedP2Plus, NodalRuleIsPositiveExactForCubicsAndForItsShapeFunctions) {
+  for (Shape s : {Shape::tet15, Shape::tri7, Shape::wedge21}) {
     const ElementKernel& k = element_kernel(s);
     SCOPED_TRACE(k.name);
     ASSERT_NE(k.nodal_weights, nullptr);
@@ -44,16 +51,19 @@ TEST(MassLumpedTet15, NodalRuleIsPositiveExactForCubicsAndForItsShapeFunctions) 
       sum += k.nodal_weights[a];
     }
     EXPECT_NEAR(sum, reference_measure(s), 1e-15);
-    // Every monomial of total degree <= 3 (exact integrals: a! b! c! / (a + b + c + dim)!).
+    // Every monomial of total degree <= 3 (exact integrals: a! b! c! / (a + b + c + dim)!); on the prism,
+    // of degree <= 3 in (xi, eta) and in zeta (a! b! / (a + b + 2)! times the line's 2 / (c + 1)).
+    const bool prism = s == Shape::wedge21;
     for (int a = 0; a <= 3; ++a)
       for (int b = 0; a + b <= 3; ++b)
-        for (int c = 0; a + b + c <= 3 && (dim == 3 || c == 0); ++c) {
+        for (int c = 0; (prism ? c <= 3 : a + b + c <= 3) && (dim == 3 || c == 0); ++c) {
           double q = 0;
           for (int n = 0; n < k.n_nodes; ++n) {
             const double* x = k.nodes_xi + n * dim;
             q += k.nodal_weights[n] * std::pow(x[0], a) * std::pow(x[1], b) * (dim == 3 ? std::pow(x[2], c) : 1.0);
           }
-          const double exact = fact(a) * fact(b) * fact(c) / fact(a + b + c + dim);
+          const double exact = prism ? fact(a) * fact(b) / fact(a + b + 2) * line(c)
+                                     : fact(a) * fact(b) * fact(c) / fact(a + b + c + dim);
           EXPECT_NEAR(q, exact, 1e-16) << a << " " << b << " " << c;
         }
     // w_a = integral of N_a, by the element's own (exact) mass rule.
@@ -66,7 +76,7 @@ TEST(MassLumpedTet15, NodalRuleIsPositiveExactForCubicsAndForItsShapeFunctions) 
   }
 }
 
-TEST(MassLumpedTet15, LumpedMassIsPositiveAndSumsToTheMassOnStraightAndCurvedElements) {
+TEST(MassLumpedP2Plus, LumpedMassIsPositiveAndSumsToTheMassOnStraightAndCurvedElements) {
   const ElementKernel& k = element_kernel(Shape::tet15);
   // Straight: the affine map; curved: the quadratic (volume-preserving) map of the volume tests.
   const auto straight = nodes_under(k, affine);
@@ -93,11 +103,13 @@ TEST(MassLumpedTet15, LumpedMassIsPositiveAndSumsToTheMassOnStraightAndCurvedEle
   for (int a = 0; a < 15; ++a) EXPECT_NEAR(ml[std::size_t(a)], kRho * k.nodal_weights[a] * affine_det(), 1e-12 * kRho);
 }
 
-TEST(MassLumpedTet15, PatchTestOnDistortedElementsReproducesALinearField) {
-  const auto m = tet15_cube(2, 1.0, 0.15);
+TEST(MassLumpedP2Plus, PatchTestOnDistortedElementsReproducesALinearField) {
+  for (Shape s : kLumpedVolumes) {
+  SCOPED_TRACE(element_kernel(s).name);
+  const auto m = cube_mesh(s, 2, 1.0, 0.15);
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd M;
-  assemble_tet15(m, kLambda, kMu, kRho, K, M);
+  assemble_lumped(m, kLambda, kMu, kRho, K, M);
   const double A[3][3] = {{1e-3, 2e-4, -5e-4}, {3e-4, -8e-4, 1e-4}, {-2e-4, 6e-4, 9e-4}}, b[3] = {1e-4, -2e-4, 3e-4};
   auto exact = [&](std::size_t node, int i) {
     const auto& x = m.nodes[node];
@@ -133,15 +145,19 @@ TEST(MassLumpedTet15, PatchTestOnDistortedElementsReproducesALinearField) {
     for (int i = 0; i < 3; ++i)
       if (interior_of[3 * a + std::size_t(i)] >= 0)
         worst = std::max(worst, std::abs(ui[interior_of[3 * a + std::size_t(i)]] - exact(a, i)));
-  std::printf("tet15 patch test, %zu elements: worst interior error %.3g m (field ~1e-3 m)\n", m.elements.size(), worst);
+  std::printf("%s patch test, %zu elements: worst interior error %.3g m (field ~1e-3 m)\n", element_kernel(s).name,
+              m.elements.size(), worst);
   EXPECT_LT(worst, 1e-14);
+  }
 }
 
-TEST(MassLumpedTet15, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeCube) {
-  const auto m = tet15_cube(2, 2.0, 0.1);
+TEST(MassLumpedP2Plus, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeCube) {
+  for (Shape s : kLumpedVolumes) {
+  SCOPED_TRACE(element_kernel(s).name);
+  const auto m = cube_mesh(s, 2, 2.0, 0.1);
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd M;
-  assemble_tet15(m, kLambda, kMu, kRho, K, M);
+  assemble_lumped(m, kLambda, kMu, kRho, K, M);
   ASSERT_GT(M.minCoeff(), 0.0);
   // Stable step from the largest eigenvalue of M^-1 K (power iteration): dt = 0.9 * 2 / sqrt(lambda_max).
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(K.rows(), 1.0, 2.0);
@@ -174,21 +190,25 @@ TEST(MassLumpedTet15, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeCu
     u_prev = u, u = next;
     worst = std::max(worst, std::abs(energy(u_prev, u) - e0) / e0);
   }
-  std::printf("tet15 free cube, 3000 steps at 0.9 of the stable step: energy drift %.3g of the initial\n", worst);
+  std::printf("%s free cube, 3000 steps at 0.9 of the stable step: energy drift %.3g of the initial\n",
+              element_kernel(s).name, worst);
   EXPECT_LT(worst, 1e-10);
+  }
 }
 
-TEST(MassLumpedTet15, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
+TEST(MassLumpedP2Plus, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
   // On rollers (zero normal displacement, free tangential traction on every face) u_x = sin(pi x / L) is an
   // exact mode of the cube with omega = pi Cp / L. The discrete eigenvalue nearest to it, by inverse
   // iteration with that shift from the interpolated mode, with the lumped mass.
   const double L = 4.0, cp = std::sqrt((kLambda + 2 * kMu) / kRho), omega = std::numbers::pi * cp / L;
+  for (Shape s : kLumpedVolumes) {
+  SCOPED_TRACE(element_kernel(s).name);
   double previous = 0;
-  for (int n : {2, 4}) {  // one cube per side is not yet in the asymptotic range (+0.6 %, then -0.15 %)
-    const auto m = tet15_cube(n, L);
+  for (int n : {2, 4}) {  // one cube per side is not yet in the asymptotic range (tet15: +0.6 %, then -0.15 %)
+    const auto m = cube_mesh(s, n, L);
     Eigen::SparseMatrix<double> K;
     Eigen::VectorXd M;
-    assemble_tet15(m, kLambda, kMu, kRho, K, M);
+    assemble_lumped(m, kLambda, kMu, kRho, K, M);
     // Keep the DOFs that the rollers leave free.
     std::vector<int> keep(3 * m.nodes.size(), -1);
     int nk = 0;
@@ -224,7 +244,8 @@ TEST(MassLumpedTet15, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
       lambda_h = y.dot(Kk * y);  // Rayleigh quotient (y^T M y = 1)
     }
     const double err = std::abs(std::sqrt(lambda_h) / omega - 1);
-    std::printf("tet15 cube on rollers, %d^3 cubes (%zu elements, h = %g m): omega_h / omega - 1 = %.3e%s\n", n,
+    std::printf("%s cube on rollers, %d^3 cubes (%zu elements, h = %g m): omega_h / omega - 1 = %.3e%s\n",
+                element_kernel(s).name, n,
                 m.elements.size(), L / n, std::sqrt(lambda_h) / omega - 1,
                 previous > 0 ? (" (ratio " + std::to_string(previous / err) + ")").c_str() : "");
     if (previous > 0) {
@@ -232,5 +253,6 @@ TEST(MassLumpedTet15, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
     }
     previous = err;
   }
-  EXPECT_LT(previous, 2e-4);  // 8.9e-5 at h = L / 4
+  EXPECT_LT(previous, 2e-4);  // tet15: 8.9e-5 at h = L / 4
+  }
 }
