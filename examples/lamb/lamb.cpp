@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   opts.add("symmetry", o.symmetry, "box: quarter (symmetry planes x = 0, y = 0) | none");
   opts.add("radius_m", o.radius, "hemisphere: radius, shell included, m");
   opts.add("scheme", o.scheme, "hemisphere: implicit (Newmark, consistent mass) | explicit (central difference, lumped mass)");
-  opts.add("explicit_mass", o.explicit_mass, "hemisphere, explicit: auto (consistent for tet10, lumped for tet4) | lumped | consistent");
+  opts.add("explicit_mass", o.explicit_mass, "hemisphere, explicit: auto (consistent for tet10, lumped for tet4) | lumped | consistent | nodal (order 2: the mass-lumped P2+ elements tet15 and wedge21)");
   opts.add("snapshot_every", o.snapshot_every, "box: VTU snapshot every N steps into DIR/snapshots + DIR/<part>.pvd (0: none)");
   opts.add("snapshot_part", o.snapshot_part, "box: surface | volume");
   const char* description =

@@ -12,6 +12,7 @@
 #include "roadvib/fem/central_difference.hpp"
 #include "roadvib/fem/newmark.hpp"
 #include "roadvib/ground/ricker.hpp"
+#include "roadvib/hemisphere/p2plus_system.hpp"
 
 namespace roadvib::hemisphere {
 
@@ -28,8 +29,12 @@ PointLoadCase resolved(const PointLoadCase& in) {
   require(c.order == 1 || c.order == 2, "--order", "must be 1 or 2");
   require(c.scheme == "implicit" || c.scheme == "explicit", "--scheme",
           fmt::format("must be implicit or explicit, got '{}'", c.scheme));
-  require(c.explicit_mass == "auto" || c.explicit_mass == "lumped" || c.explicit_mass == "consistent", "--explicit-mass",
-          fmt::format("must be auto, lumped or consistent, got '{}'", c.explicit_mass));
+  require(c.explicit_mass == "auto" || c.explicit_mass == "lumped" || c.explicit_mass == "consistent" ||
+              c.explicit_mass == "nodal",
+          "--explicit-mass", fmt::format("must be auto, lumped, consistent or nodal, got '{}'", c.explicit_mass));
+  if (c.explicit_mass == "nodal")
+    require(c.order == 2 && c.scheme == "explicit", "--explicit-mass",
+            "nodal (the mass-lumped P2+ elements) needs --order 2 and --scheme explicit");
   if (c.explicit_mass == "auto") c.explicit_mass = c.order == 2 ? "consistent" : "lumped";
   require(std::isfinite(c.radius_m) && c.radius_m > 0, "--radius-m", "must be positive");
   require(c.t0_s >= 0 && c.duration_s >= 0 && c.dt_s >= 0 && c.fmax_hz >= 0 && c.size_m >= 0 && c.shell_thickness_m >= 0,
@@ -192,7 +197,14 @@ PointLoadResult run_point_load(const PointLoadCase& in, std::ostream& log) {
                      res.n_elements, c.order, c.radius_m, c.size_m, res.mesh_s);
 
   t.restart();
-  const GroundSystem sys = assemble_ground_system(mesh, mats, {c.ring_dashpots, expl});
+  const bool p2plus = c.explicit_mass == "nodal";
+  const GroundSystem sys = [&] {
+    if (!p2plus) return assemble_ground_system(mesh, mats, {c.ring_dashpots, expl});
+    P2PlusSystem p = assemble_p2plus_system(mesh, mats, c.ring_dashpots);
+    log << fmt::format("elements: mass-lumped P2+ (tet15, wedge21): {} nodes added to the mesh's {}, {} elements\n",
+                       p.n_added_nodes, p.n_mesh_nodes, p.n_elements);
+    return std::move(p.system);
+  }();
   std::vector<ReceiverSpec> rs;
   for (double d : c.receiver_distances_m) rs.push_back({receiver_name(d), {0, d, 0}});
   res.recorder = ground::ReceiverRecorder(locate_receivers(mesh, sys.dofs, rs));

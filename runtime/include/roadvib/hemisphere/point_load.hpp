@@ -28,7 +28,9 @@ struct PointLoadCase {
   /// Mass of the explicit scheme: "auto" (consistent for order 2, lumped for order 1), "lumped" (row sums /
   /// HRZ diagonal) or "consistent" (conjugate-gradient mass solve each step). The HRZ diagonal of tet10 and
   /// wedge15 is exact for linear fields only: at a few nodes per wavelength it is far less accurate than the
-  /// consistent mass (216-248 % against 28-38 % on test_lamb_scaled's case), hence "auto".
+  /// consistent mass (216-248 % against 28-38 % on test_lamb_scaled's case), hence "auto". "nodal" (order 2):
+  /// the mesh enriched into the mass-lumped P2+ elements (hemisphere/p2plus_system.hpp), whose diagonal
+  /// mass keeps the consistent mass's accuracy without a mass solve.
   std::string explicit_mass = "auto";
   double dt_s = 0;                  ///< 0 -> implicit: 1 / (25 f_max) (Newmark period error ~0.5 % at f_max:
                                     ///<      (omega dt)^2 / 12); explicit: 0.95 of the stable limit
