@@ -1,6 +1,7 @@
 // bench_lamb: the full-size Lamb benchmark (Cs = 150 m/s, Cp = 300 m/s, rho = 1900 kg/m^3, Ricker
 // f0 = 15 Hz, receivers at 8, 16, 24 m, 0-0.35 s), for the spectral-element box (order 4, explicit) at several
-// element sizes and for the mesher's hemisphere with tet4 / tet10, implicit and explicit. Prints, per run:
+// element sizes and for the mesher's hemisphere with tet4 / tet10, implicit and explicit, and the mass-lumped
+// P2+ elements (tet15, wedge21) on the tet10 mesh. Prints, per run:
 // DOFs, nonzeros of the factor (implicit), peak memory, time per step, total wall time (mesh/setup included)
 // and the worst relative L2 error of vz and vr at 8, 16, 24 m over 0-0.35 s: the figure quoted for SPECFEM3D
 // (order-4 hexahedra, explicit, 2 MPI ranks on the 2 cores): ~8 % in 6 s (4 m), 1.7 % in 33 s (2.67 m),
@@ -15,7 +16,9 @@
 //                                                    #          tet4-implicit:H | tet4-explicit:H  (H: element edge, m)
 //                                                    #   tet10-explicit-lumped:H (HRZ diagonal mass; tet10-explicit:
 //                                                    #   consistent mass with conjugate gradients, the default;
-//                                                    #   ~5x the cost per simulated second of the HRZ run)
+//                                                    #   ~5x the cost per simulated second of the HRZ run) |
+//                                                    #   p2plus-explicit:H (the tet10 mesh enriched into the
+//                                                    #   mass-lumped P2+ elements, nodal diagonal mass)
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -92,9 +95,11 @@ int run_one(const std::string& spec) {
     c.receiver_distances_m = receivers;
     c.duration_s = duration;
     c.size_m = h;
-    c.order = method.rfind("tet10", 0) == 0 ? 2 : 1;
+    const bool p2plus = method.rfind("p2plus", 0) == 0;
+    c.order = method.rfind("tet10", 0) == 0 || p2plus ? 2 : 1;
     c.scheme = method.find("explicit") != std::string::npos ? "explicit" : "implicit";
     if (method.find("lumped") != std::string::npos) c.explicit_mass = "lumped";
+    if (p2plus) c.explicit_mass = "nodal";
     c.radius_m = 40;
     c.progress = false;
     const auto r = hemisphere::run_point_load(c, log);
