@@ -31,7 +31,7 @@ double line(int a) { return a % 2 ? 0.0 : 2.0 / (a + 1); }
 LumpedMesh cube_mesh(Shape s, int n, double L, double jitter = 0) {
   return s == Shape::tet15 ? tet15_cube(n, L, jitter) : wedge21_cube(n, L, jitter);
 }
-constexpr Shape kLumpedVolumes[] = {Shape::tet15, Shape::wedge21};
+class MassLumpedVolume : public ::testing::TestWithParam<Shape> {};
 
 // Young's modulus 1e8 Pa, nu 0.3, rho 2000: Lame constants.
 constexpr double kNu = 0.3, kE = 1e8, kRho = 2000;
@@ -103,9 +103,8 @@ TEST(MassLumpedP2Plus, LumpedMassIsPositiveAndSumsToTheMassOnStraightAndCurvedEl
   for (int a = 0; a < 15; ++a) EXPECT_NEAR(ml[std::size_t(a)], kRho * k.nodal_weights[a] * affine_det(), 1e-12 * kRho);
 }
 
-TEST(MassLumpedP2Plus, PatchTestOnDistortedElementsReproducesALinearField) {
-  for (Shape s : kLumpedVolumes) {
-  SCOPED_TRACE(element_kernel(s).name);
+TEST_P(MassLumpedVolume, PatchTestOnDistortedElementsReproducesALinearField) {
+  const Shape s = GetParam();
   const auto m = cube_mesh(s, 2, 1.0, 0.15);
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd M;
@@ -148,12 +147,10 @@ TEST(MassLumpedP2Plus, PatchTestOnDistortedElementsReproducesALinearField) {
   std::printf("%s patch test, %zu elements: worst interior error %.3g m (field ~1e-3 m)\n", element_kernel(s).name,
               m.elements.size(), worst);
   EXPECT_LT(worst, 1e-14);
-  }
 }
 
-TEST(MassLumpedP2Plus, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeCube) {
-  for (Shape s : kLumpedVolumes) {
-  SCOPED_TRACE(element_kernel(s).name);
+TEST_P(MassLumpedVolume, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeCube) {
+  const Shape s = GetParam();
   const auto m = cube_mesh(s, 2, 2.0, 0.1);
   Eigen::SparseMatrix<double> K;
   Eigen::VectorXd M;
@@ -193,16 +190,14 @@ TEST(MassLumpedP2Plus, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeC
   std::printf("%s free cube, 3000 steps at 0.9 of the stable step: energy drift %.3g of the initial\n",
               element_kernel(s).name, worst);
   EXPECT_LT(worst, 1e-10);
-  }
 }
 
-TEST(MassLumpedP2Plus, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
+TEST_P(MassLumpedVolume, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
   // On rollers (zero normal displacement, free tangential traction on every face) u_x = sin(pi x / L) is an
   // exact mode of the cube with omega = pi Cp / L. The discrete eigenvalue nearest to it, by inverse
   // iteration with that shift from the interpolated mode, with the lumped mass.
   const double L = 4.0, cp = std::sqrt((kLambda + 2 * kMu) / kRho), omega = std::numbers::pi * cp / L;
-  for (Shape s : kLumpedVolumes) {
-  SCOPED_TRACE(element_kernel(s).name);
+  const Shape s = GetParam();
   double previous = 0;
   for (int n : {2, 4}) {  // one cube per side is not yet in the asymptotic range (tet15: +0.6 %, then -0.15 %)
     const auto m = cube_mesh(s, n, L);
@@ -254,5 +249,7 @@ TEST(MassLumpedP2Plus, CubeOnRollersCompressionalModeConvergesToItsClosedForm) {
     previous = err;
   }
   EXPECT_LT(previous, 2e-4);  // tet15: 8.9e-5 at h = L / 4
-  }
 }
+
+INSTANTIATE_TEST_SUITE_P(P2Plus, MassLumpedVolume, ::testing::Values(Shape::tet15, Shape::wedge21),
+                         [](const ::testing::TestParamInfo<Shape>& i) { return std::string(element_kernel(i.param).name); });
