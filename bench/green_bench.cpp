@@ -11,6 +11,8 @@
 //   ./build/default/bench/bench_green --fmax-hz 25 --cases trapezoid:30:road,half-sine:60:none
 //   ./build/default/bench/bench_green --absorbing-layer-m auto      # both routes with the absorbing layer
 //   ./build/default/bench/bench_green --absorbing-kind pml --absorbing-layer-m 10 --absorbing-amplitude 0.0001
+//       --cases trapezoid:30:none,half-sine:60:none   # (one line) a PML: road-less cases (with the road's
+//                                                     # local time stepping it is refused)
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
