@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
   std::string out = "/tmp/roadvib_bench_green", receivers = "2,4,8,12,16,20,24", layer = "none", load = "total";
   std::string kind = "sponge", damping = "band-limited";
   double amplitude = 0.1;
+  bool lts = true;
   std::string cases_text =
       "trapezoid:30:road,trapezoid:60:road,half-sine:30:road,half-sine:60:road,"
       "trapezoid:30:none,trapezoid:60:none,half-sine:30:none,half-sine:60:none";
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
   app.add_option("--absorbing-kind", kind, "the absorbing layer's kind: sponge | pml (both routes)");
   app.add_option("--absorbing-amplitude", amplitude, "the layer's round-trip amplitude (0.1; a PML wants 1e-3 or less)");
   app.add_option("--damping-model", damping, "the soil's damping: band-limited | kelvin-voigt (both routes)");
+  app.add_option("--local-time-stepping", lts, "substeps for the road's stiff elements (true; false: the whole model at "
+                                               "the asphalt's step, as a PML with the road needs)");
   CLI11_PARSE(app, argc, argv);
   const auto cases = parse_cases(cases_text);
   const bench::BenchStages work(out);
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
     gc.forces = (cdir / "vehicle" / "contact_forces.csv").string(), gc.fmax = fmax, gc.receivers = receivers;
     if (!cs.road) gc.road.clear();
     gc.load = load, gc.absorbing_layer = layer, gc.snapshot_every = 0, gc.green_cache = (dir / "cache").string();
-    gc.absorbing_kind = kind, gc.absorbing_amplitude = amplitude, gc.damping = damping;
+    gc.absorbing_kind = kind, gc.absorbing_amplitude = amplitude, gc.damping = damping, gc.lts = lts;
     double seconds[2] = {0, 0};
     Table rec[2];
     nlohmann::json run[2];
@@ -168,9 +171,9 @@ int main(int argc, char** argv) {
     summary.push_back(jc);
   }
   std::ofstream(dir / "bench_green.json") << summary.dump(2) << "\n";
-  std::printf("\nbench_green: f_max %g Hz, load %s, absorbing layer %s (%s, amplitude %g), damping %s, low-pass %g Hz; "
-              "green = ground_response --method green, direct = --method direct, same case\n",
-              fmax, load.c_str(), layer.c_str(), kind.c_str(), amplitude, damping.c_str(), 0.8 * fmax);
+  std::printf("\nbench_green: f_max %g Hz, load %s, absorbing layer %s (%s, amplitude %g), damping %s, local time "
+              "stepping %s, low-pass %g Hz; green = ground_response --method green, direct = --method direct, same case\n",
+              fmax, load.c_str(), layer.c_str(), kind.c_str(), amplitude, damping.c_str(), lts ? "on" : "off", 0.8 * fmax);
   for (const auto& l : lines) std::printf("  %s\n", l.c_str());
   std::printf("wrote %s\n", (dir / "bench_green.json").c_str());
   return 0;
