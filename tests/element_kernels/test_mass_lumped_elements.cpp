@@ -31,11 +31,36 @@ double line(int a) { return a % 2 ? 0.0 : 2.0 / (a + 1); }
 LumpedMesh cube_mesh(Shape s, int n, double L, double jitter = 0) {
   return s == Shape::tet15 ? tet15_cube(n, L, jitter) : wedge21_cube(n, L, jitter);
 }
-class MassLumpedVolume : public ::testing::TestWithParam<Shape> {};
 
 // Young's modulus 1e8 Pa, nu 0.3, rho 2000: Lame constants.
 constexpr double kNu = 0.3, kE = 1e8, kRho = 2000;
 constexpr double kLambda = kE * kNu / ((1 + kNu) * (1 - 2 * kNu)), kMu = kE / (2 * (1 + kNu));
+
+class MassLumpedVolume : public ::testing::TestWithParam<Shape> {};
+
+/// A mesh of the cube with its stiffness and nodal mass.
+struct Assembled {
+  LumpedMesh mesh;
+  Eigen::SparseMatrix<double> K;
+  Eigen::VectorXd M;
+};
+Assembled assembled(Shape s, int n, double L, double jitter = 0) {
+  Assembled a{cube_mesh(s, n, L, jitter), {}, {}};
+  assemble_lumped(a.mesh, kLambda, kMu, kRho, a.K, a.M);
+  return a;
+}
+
+/// The rows and columns of K whose DOFs have an index (>= 0) in `index_of`, in that numbering.
+Eigen::SparseMatrix<double> restricted(const Eigen::SparseMatrix<double>& K, const std::vector<int>& index_of, int n) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int c = 0; c < K.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      if (index_of[std::size_t(it.row())] >= 0 && index_of[std::size_t(it.col())] >= 0)
+        t.emplace_back(index_of[std::size_t(it.row())], index_of[std::size_t(it.col())], it.value());
+  Eigen::SparseMatrix<double> R(n, n);
+  R.setFromTriplets(t.begin(), t.end());
+  return R;
+}
 
 }  // namespace
 
@@ -105,10 +130,7 @@ TEST(MassLumpedP2Plus, LumpedMassIsPositiveAndSumsToTheMassOnStraightAndCurvedEl
 
 TEST_P(MassLumpedVolume, PatchTestOnDistortedElementsReproducesALinearField) {
   const Shape s = GetParam();
-  const auto m = cube_mesh(s, 2, 1.0, 0.15);
-  Eigen::SparseMatrix<double> K;
-  Eigen::VectorXd M;
-  assemble_lumped(m, kLambda, kMu, kRho, K, M);
+  const auto [m, K, M] = assembled(s, 2, 1.0, 0.15);
   const double A[3][3] = {{1e-3, 2e-4, -5e-4}, {3e-4, -8e-4, 1e-4}, {-2e-4, 6e-4, 9e-4}}, b[3] = {1e-4, -2e-4, 3e-4};
   auto exact = [&](std::size_t node, int i) {
     const auto& x = m.nodes[node];
@@ -126,13 +148,7 @@ TEST_P(MassLumpedVolume, PatchTestOnDistortedElementsReproducesALinearField) {
     if (m.boundary[a])
       for (int i = 0; i < 3; ++i) ub[Eigen::Index(3 * a) + i] = exact(a, i);
   const Eigen::VectorXd rhs_full = -(K * ub);
-  std::vector<Eigen::Triplet<double>> t;
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
-      if (interior_of[std::size_t(it.row())] >= 0 && interior_of[std::size_t(it.col())] >= 0)
-        t.emplace_back(interior_of[std::size_t(it.row())], interior_of[std::size_t(it.col())], it.value());
-  Eigen::SparseMatrix<double> Kii(ni, ni);
-  Kii.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> Kii = restricted(K, interior_of, ni);
   Eigen::VectorXd rhs(ni);
   for (std::size_t r = 0; r < interior_of.size(); ++r)
     if (interior_of[r] >= 0) rhs[interior_of[r]] = rhs_full[Eigen::Index(r)];
@@ -151,10 +167,7 @@ TEST_P(MassLumpedVolume, PatchTestOnDistortedElementsReproducesALinearField) {
 
 TEST_P(MassLumpedVolume, CentralDifferenceWithTheLumpedMassConservesEnergyOnAFreeCube) {
   const Shape s = GetParam();
-  const auto m = cube_mesh(s, 2, 2.0, 0.1);
-  Eigen::SparseMatrix<double> K;
-  Eigen::VectorXd M;
-  assemble_lumped(m, kLambda, kMu, kRho, K, M);
+  const auto [m, K, M] = assembled(s, 2, 2.0, 0.1);
   ASSERT_GT(M.minCoeff(), 0.0);
   // Stable step from the largest eigenvalue of M^-1 K (power iteration): dt = 0.9 * 2 / sqrt(lambda_max).
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(K.rows(), 1.0, 2.0);
@@ -200,10 +213,7 @@ TEST_P(MassLumpedVolume, CubeOnRollersCompressionalModeConvergesToItsClosedForm)
   const Shape s = GetParam();
   double previous = 0;
   for (int n : {2, 4}) {  // one cube per side is not yet in the asymptotic range (tet15: +0.6 %, then -0.15 %)
-    const auto m = cube_mesh(s, n, L);
-    Eigen::SparseMatrix<double> K;
-    Eigen::VectorXd M;
-    assemble_lumped(m, kLambda, kMu, kRho, K, M);
+    const auto [m, K, M] = assembled(s, n, L);
     // Keep the DOFs that the rollers leave free.
     std::vector<int> keep(3 * m.nodes.size(), -1);
     int nk = 0;
@@ -212,7 +222,6 @@ TEST_P(MassLumpedVolume, CubeOnRollersCompressionalModeConvergesToItsClosedForm)
         const double xi = m.nodes[a][std::size_t(i)];
         if (std::abs(xi) > 1e-9 * L && std::abs(xi - L) > 1e-9 * L) keep[3 * a + std::size_t(i)] = nk++;
       }
-    std::vector<Eigen::Triplet<double>> t;
     const double shift = omega * omega;
     Eigen::VectorXd Mk(nk), y(nk);
     for (std::size_t r = 0; r < keep.size(); ++r)
@@ -221,15 +230,9 @@ TEST_P(MassLumpedVolume, CubeOnRollersCompressionalModeConvergesToItsClosedForm)
         const std::size_t a = r / 3;
         y[keep[r]] = r % 3 == 0 ? std::sin(std::numbers::pi * m.nodes[a][0] / L) : 0.0;
       }
-    for (int c = 0; c < K.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
-        if (keep[std::size_t(it.row())] >= 0 && keep[std::size_t(it.col())] >= 0)
-          t.emplace_back(keep[std::size_t(it.row())], keep[std::size_t(it.col())], it.value());
-    for (int r = 0; r < nk; ++r) t.emplace_back(r, r, -shift * Mk[r]);
-    Eigen::SparseMatrix<double> A(nk, nk), Kk(nk, nk);
-    A.setFromTriplets(t.begin(), t.end());
-    t.resize(t.size() - std::size_t(nk));
-    Kk.setFromTriplets(t.begin(), t.end());
+    const Eigen::SparseMatrix<double> Kk = restricted(K, keep, nk);
+    Eigen::SparseMatrix<double> A = Kk;
+    for (int r = 0; r < nk; ++r) A.coeffRef(r, r) -= shift * Mk[r];
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
     ASSERT_EQ(lu.info(), Eigen::Success);
     double lambda_h = 0;

@@ -172,7 +172,9 @@ class Emitter {
       count("stiffness", stiffness(fn));
       count("mass", mass(fn));
       if (e_.lumped) count("mass_lumped", mass_lumped(fn));
-      if (!e_.nodal_weights.empty()) count("mass_nodal", mass_nodal(fn));
+      // The nodal mass is emitted by the tabulated kernels only (the P2+ elements are large).
+      if (!e_.nodal_weights.empty())
+        throw std::runtime_error("fem codegen: " + e_.name + ": a nodal mass needs the tabulated kernels");
       count("jacobian_determinants", jacobian_determinants(fn));
       count("volume", volume(fn));
     } else {
@@ -546,21 +548,6 @@ class Emitter {
     for (int a = 0; a < n_; ++a)
       o.push_back({"ml[" + str(a) + "]", "=", rho_ * weighted([&](std::size_t q) { return N_at(a, q); })});
     ops += block(s, "  ", names_, o);
-    s << "}\n\n";
-    return ops;
-  }
-  // m_a = rho w_a |det J| at node a (the nodal rule's weight w_a).
-  long mass_nodal(std::ostream& s) {
-    s << "void mass_nodal(const double* X, double rho_kg_m3, double* ml) {\n";
-    long ops = 0;
-    for (int a = 0; a < n_; ++a) {
-      s << "  {  // node " << a << ", w = " << shortest_double(to_double(e_.nodal_weights[a])) << "\n";
-      ops += jacobian(s, "    ", e_.nodes[a]);
-      s << "    double det;\n";
-      ops += block(s, "    ", names_, {{"det", "=", det_of_J()}});
-      s << "    ml[" << a << "] = rho_kg_m3 * " << shortest_double(to_double(e_.nodal_weights[a])) << " * std::abs(det);\n  }\n";
-      ops += 3;
-    }
     s << "}\n\n";
     return ops;
   }

@@ -123,17 +123,15 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   require(c.receiver_names.size() == g0.n_receivers(), "convolve", "one receiver name per stored receiver");
   // The stored tracks, a paired entry's twin included: each wheel's entry and its side of a pair (0, 1).
   std::vector<double> track_y;
-  std::vector<std::size_t> entry_of;
+  std::vector<std::size_t> entry_of, side_in_entry;
   for (std::size_t tr = 0; tr < tracks.size(); ++tr) {
-    track_y.push_back(tracks[tr]->track_y_m), entry_of.push_back(tr);
-    if (tracks[tr]->paired()) track_y.push_back(tracks[tr]->twin_track_y_m), entry_of.push_back(tr);
+    track_y.push_back(tracks[tr]->track_y_m), entry_of.push_back(tr), side_in_entry.push_back(0);
+    if (tracks[tr]->paired()) track_y.push_back(tracks[tr]->twin_track_y_m), entry_of.push_back(tr), side_in_entry.push_back(1);
   }
   const auto stored_track = assign_tracks(f, track_y, c);
   std::vector<std::size_t> track_of, side_of;
-  for (std::size_t j = 0; j < f.n_wheels(); ++j) {
-    const std::size_t tr = entry_of[stored_track[j]];
-    track_of.push_back(tr), side_of.push_back(tracks[tr]->paired() && track_y[stored_track[j]] != tracks[tr]->track_y_m);
-  }
+  for (std::size_t j = 0; j < f.n_wheels(); ++j)
+    track_of.push_back(entry_of[stored_track[j]]), side_of.push_back(side_in_entry[stored_track[j]]);
 
   // Output samples as the moving-load run's receivers.csv: block means of k steps at the block's mean time.
   const double dt = g0.step_dt_s, dtg = g0.dt_s;

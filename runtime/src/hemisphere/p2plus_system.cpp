@@ -12,6 +12,7 @@
 #include <map>
 #include <vector>
 
+#include "element_access.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/mesh/kernels.hpp"
 
@@ -43,7 +44,7 @@ std::size_t shared_node(EnrichedMesh& em, std::array<std::size_t, 4> key, const 
                         const std::vector<std::size_t>& qnodes, const double* xi) {
   std::sort(key.begin(), key.end());
   if (auto it = em.face_node.find(key); it != em.face_node.end()) return it->second;
-  std::array<double, 15> N{};
+  std::array<double, mesh::kMaxElementNodes> N{};
   q.shape_values(xi, N.data());
   mesh::Vec3 p{0, 0, 0};
   for (int a = 0; a < q.n_nodes; ++a)
@@ -185,7 +186,6 @@ P2PlusSystem assemble_p2plus_system(const mesh::GroundMesh& mesh, const RegionMa
   if (ring_dashpots) {
     // The ring's outer faces (tri6 of the shell's wedge15) with their centroids: tri7, Lysmer-Kuhlemeyer.
     const auto& tri7 = fem::element_kernel(Shape::tri7);
-    const auto& wedge_block = mesh.wedge15;
     for (const auto& f : mesh.ring.faces) {
       require(f.n_nodes == 6, "--order", "the ring's faces must be quadratic triangles");
       std::array<std::size_t, 4> key{f.nodes[0], f.nodes[1], f.nodes[2], kNone};
@@ -197,7 +197,7 @@ P2PlusSystem assemble_p2plus_system(const mesh::GroundMesh& mesh, const RegionMa
       X.resize(21), Ke.resize(21 * 21);
       for (std::size_t a = 0; a < 7; ++a)
         for (int i = 0; i < 3; ++i) X[3 * a + std::size_t(i)] = em.nodes[nodes[a]][std::size_t(i)];
-      const fem::Material& m = *mat[std::size_t(wedge_block.region[f.element])];
+      const fem::Material& m = *mat[std::size_t(detail::block_of(mesh, f.type).region[f.element])];
       tri7.dashpot(X.data(), m.rho_kg_m3 * m.cp_m_s(), m.rho_kg_m3 * m.cs_m_s(), Ke.data());
       pattern.add(sys.C.valuePtr(), nodes, Ke.data(), 1.0);
       ++sys.n_dashpot_faces;

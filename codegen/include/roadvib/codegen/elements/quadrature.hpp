@@ -5,8 +5,9 @@
 //   tetrahedron: centroid (degree 1), 4 points (5 -+ sqrt 5)/20 (degree 2, Keast 1986 / Stroud T3:2-1),
 //             the 14-point positive rule of degree 5 (Walkington 2000, "Quadrature on simplices of
 //             arbitrary dimension"; Keast 1986 rule 6 values, given in doubles);
-//   beyond degree 5 on triangles and tetrahedra: collapsed Gauss-Legendre products (Stroud 1971, 2.7; in
-//             doubles), positive weights, n^2 or n^3 points for n = ceil((degree + dim) / 2);
+//   beyond degree 5 on triangles and tetrahedra: collapsed Gauss-Legendre products (Stroud 1971, 2.7; the
+//             exact rationals of the axes' doubles), positive weights, n^2 or n^3 points for
+//             n = ceil((degree + dim) / 2);
 //   wedge = triangle x line, quadrilateral = line^2, hexahedron = line^3.
 #pragma once
 
