@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   app.add_option("--absorbing-amplitude", amplitude, "the layer's round-trip amplitude (0.1; a PML wants 1e-3 or less)");
   app.add_option("--damping-model", damping, "the soil's damping: band-limited | kelvin-voigt (both routes)");
   app.add_option("--local-time-stepping", lts, "substeps for the road's stiff elements (true; false: the whole model at "
-                                               "the asphalt's step, as a PML with the road needs)");
+                                               "the asphalt's step)");
   CLI11_PARSE(app, argc, argv);
   const auto cases = parse_cases(cases_text);
   const bench::BenchStages work(out);

@@ -57,7 +57,7 @@ std::string key_text(const GroundCase& c, const GroundSetup& s, const sem::Groun
   k += "absorbing_layer = " + num(ms.absorbing_layer_m) + " " + num(ms.absorbing_amplitude) + " " +
        num(ms.absorbing_growth) + "\n";
   if (ms.absorbing_kind == sem::AbsorbingLayer::Kind::pml)  // keys of sponge runs as before
-    k += "absorbing_kind = pml " + num(ms.pml_alpha_per_s) + " " + num(ms.pml_kappa_max) + "\n";
+    k += "absorbing_kind = pml " + num(ms.pml_alpha_per_s) + " " + num(ms.pml_kappa_max) + " d0_from_soil_cp\n";
   k += std::string("viscous_springs = ") + (springs ? "1" : "0") + "\n";
   k += "receivers_m = " + receivers + "\nreceiver_output_dt_s = " + num(c.output_dt) + "\n";
   k += "pulse = " + num(pulse.f_pass_hz) + " " + num(pulse.f_stop_hz) + " " + num(pulse.ripple) + "\n";

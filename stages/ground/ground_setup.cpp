@@ -158,14 +158,7 @@ void check_ground_case(const GroundCase& c) {
   const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
   require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
   require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
-  const auto kind = sem::parse_absorbing_kind(c.absorbing_kind);  // InputError for another word
-  // The layer's stretch changes the stiffness instantly (c_jl = S / (s_j s_l) against the box's K), and that
-  // correction is applied at the coarse step, also in the road's substepped elements, whose stiffness needs
-  // the substeps: such a run grows without bound (at 25 Hz with kappa 3 and 10, and at half the step).
-  if (kind == sem::AbsorbingLayer::Kind::pml && layer > 0 && c.lts && !c.road.empty())
-    throw InputError("--absorbing-kind", "pml with the road's local time stepping is not stable (the layer's stiffness "
-                                         "correction is not substepped in the road's elements): use the sponge, a "
-                                         "road-less ground (--road \"\") or --local-time-stepping=false");
+  static_cast<void>(sem::parse_absorbing_kind(c.absorbing_kind));  // InputError for another word
   require(std::isfinite(c.pml_kappa) && c.pml_kappa >= 1, "--pml-kappa", "must be >= 1 (1: no real stretch)" + got(c.pml_kappa));
   require(std::isfinite(c.pml_alpha) && c.pml_alpha >= 0, "--pml-alpha-per-s", "must be >= 0 (0: automatic)" + got(c.pml_alpha));
   require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",

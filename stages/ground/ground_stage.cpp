@@ -80,8 +80,9 @@ void ground_schema(Schema& s, GroundCase& c) {
         "auto (7.5 shear wavelengths at f_max of the slowest soil layer) | none");
   s.add("absorbing_amplitude", c.absorbing_amplitude, "amplitude left after a shear wave's round trip through the absorbing layer");
   s.add("absorbing_kind", c.absorbing_kind, "sponge (mass-proportional damping) | pml (a convolutional perfectly matched "
-        "layer; the amplitude is then that of the fastest P wave's round trip: give 1e-3 or less, the sponge's 0.1 is weak "
-        "for it; not with the road's local time stepping, which it makes unstable)");
+        "layer; the amplitude is then that of the soil's fastest P wave's round trip: give 1e-3 or less, the sponge's 0.1 is "
+        "weak for it; with the road's local time stepping the road's substepped elements inside it are damped, not "
+        "stretched)");
   s.add("pml_alpha_per_s", c.pml_alpha, "the perfectly matched layer's frequency shift alpha, 1/s (0: 0.4 pi f_max)");
   s.add("pml_kappa", c.pml_kappa, "the perfectly matched layer's real stretch at the box's faces (>= 1)");
   s.add("absorbing_growth", c.absorbing_growth, "element size at the box's faces over the size inside (elements grow through the layer)");

@@ -251,7 +251,8 @@ void ElasticBox::add_absorbing_layer(const AbsorbingLayer& layer) {
   if (layer.thickness_m <= 0) return;
   if (layer.kind == AbsorbingLayer::Kind::pml)
     return add_perfectly_matched_layer(
-        {layer.thickness_m, layer.round_trip_amplitude, layer.power, layer.pml_alpha_per_s, layer.pml_kappa_max});
+        {layer.thickness_m, layer.round_trip_amplitude, layer.power, layer.pml_alpha_per_s, layer.pml_kappa_max,
+         layer.pml_speed_m_s});
   if (!(layer.round_trip_amplitude > 0 && layer.round_trip_amplitude < 1) || layer.power < 0)
     throw std::invalid_argument("ElasticBox: an absorbing layer needs 0 < round_trip_amplitude < 1 and power >= 0");
   const double L = layer.thickness_m;

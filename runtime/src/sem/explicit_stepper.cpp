@@ -397,7 +397,14 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
 #pragma omp parallel for schedule(static) if (n >= 100000)
     for (std::size_t i = 0; i < n; ++i) r_[i] -= kb[i] * u_[i];
   }
-  if (box_.pml()) box_.pml()->add_forces(box_, u_.data(), box_.has_damping() ? damped_velocity : nullptr, pml_, r_.data());
+  // With local time stepping the layer reads u with the fine DOFs zeroed, as the coarse step's stiffness does:
+  // its correction acts at the coarse step, and on the fine DOFs' motion, whose modes the substeps hold near
+  // their stability limit, any coarse-step stiffness grows without bound. The fine DOFs in the layer keep the
+  // layer's mass scale and damping e1 M, and the forces of the stretched soil around them: a damped,
+  // unstretched road there.
+  if (box_.pml())
+    box_.pml()->add_forces(box_, fine_dofs_.empty() ? u_.data() : uc_.data(),
+                           box_.has_damping() ? damped_velocity : nullptr, pml_, r_.data());
   update(n);
   if (const Halo* halo = box_.halo()) {  // a slab's ghosts from their owners (slab_partition.hpp)
     halo->update_ghosts(u_.data());

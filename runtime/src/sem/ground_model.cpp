@@ -167,9 +167,14 @@ GroundModel build_ground_model(const GroundModelSpec& s, const HaloFactory& make
   }
   GroundModel gm{ElasticBox(local, regions, region, layered), road_t, ry0, ry1, std::move(road_element)};
   gm.box.set_halo(halo);
-  if (al > 0)
+  if (al > 0) {
+    // A perfectly matched layer's d0 from the soil's fastest P wave, not the road's (PmlSettings::speed_m_s).
+    double soil_cp = 0;
+    for (const auto& l : s.soil) soil_cp = std::max(soil_cp, l.material.cp_m_s());
     gm.box.add_absorbing_layer({al, s.absorbing_amplitude, 2, s.absorbing_kind,
-                                s.pml_alpha_per_s > 0 ? s.pml_alpha_per_s : kPmlAlphaPerFmax * s.fmax_hz, s.pml_kappa_max});
+                                s.pml_alpha_per_s > 0 ? s.pml_alpha_per_s : kPmlAlphaPerFmax * s.fmax_hz, s.pml_kappa_max,
+                                soil_cp});
+  }
   return gm;
 }
 

@@ -122,12 +122,13 @@ PerfectlyMatchedLayer::PerfectlyMatchedLayer(const ElasticBox& box, const PmlSet
   const BoxGrid& g = box.grid();
   const double L = s.thickness_m;
   if (!(L > 0) || !(s.round_trip_amplitude > 0 && s.round_trip_amplitude < 1) || s.power < 0 || !(s.alpha_per_s > 0) ||
-      !(s.kappa_max >= 1))
-    throw std::invalid_argument("PerfectlyMatchedLayer: needs a thickness > 0, 0 < R < 1, power >= 0, alpha > 0, kappa >= 1");
+      !(s.kappa_max >= 1) || !(s.speed_m_s >= 0))
+    throw std::invalid_argument("PerfectlyMatchedLayer: needs a thickness > 0, 0 < R < 1, power >= 0, alpha > 0, kappa >= 1, speed >= 0");
   if (!absorbing_layer_fits(g, L)) throw std::invalid_argument("PerfectlyMatchedLayer: the layer is as thick as the box");
   const std::vector<double>* edges[3] = {&g.x_m, &g.y_m, &g.z_m};
-  double cp = 0;
-  for (const auto& m : box.regions()) cp = std::max(cp, m.cp_m_s());
+  double cp = s.speed_m_s;
+  if (!(cp > 0))
+    for (const auto& m : box.regions()) cp = std::max(cp, m.cp_m_s());
   d0_ = (s.power + 1) * cp * std::log(1 / s.round_trip_amplitude) / (2 * L);
   // d_i per node coordinate along each axis (the depth into the layer from the nearer absorbing face).
   const Gll& gll = box.gll();

@@ -61,6 +61,7 @@ struct AbsorbingLayer {
   Kind kind = Kind::sponge;
   double pml_alpha_per_s = 0;         ///< the PML's frequency shift alpha, 1/s (> 0 with kind = pml)
   double pml_kappa_max = kPmlKappaMax;  ///< the PML's real stretch at its outer faces (>= 1)
+  double pml_speed_m_s = 0;           ///< the P-wave speed of the PML's d0, m/s (0: the model's largest)
   /// alpha_max, 1/s, for a material of shear speed cs.
   double alpha_max_per_s(double cs_m_s) const;
 };

@@ -5,7 +5,7 @@
 // Mittra 1996, Komatitsch and Martin, Geophysics 72 (2007) SM155; its finite-element weak form as in Xie,
 // Komatitsch, Martin and Matzen, GJI 198 (2014) 1714): along each axis i with an absorbing face,
 //   s_i(omega) = 1 + d_i(x_i) / p,  p = alpha + i omega,  d_i = d0 (xi / L)^n,  d0 = (n + 1) c ln(1 / R) / (2 L),
-// xi the depth into the layer of thickness L, c the largest P-wave speed of the model and R the theoretical
+// xi the depth into the layer of thickness L, c a P-wave speed (PmlSettings::speed_m_s) and R the theoretical
 // round-trip amplitude of a wave at normal incidence (Collino and Tsogka, Geophysics 66 (2001) 294, eq. 19).
 // With S = s_x s_y s_z the stretched equation of motion, multiplied by S, is
 //   -omega^2 rho S u_i = d_j [ C_ijkl (S / (s_j s_l)) d_l u_k ],
@@ -46,6 +46,10 @@ struct PmlSettings {
   double alpha_per_s = 0;              ///< the frequency shift alpha, 1/s (> 0)
   /// The real stretch kappa_i = 1 + (kappa_max - 1) (xi / L)^n (1: none).
   double kappa_max = 1;
+  /// c of d0, m/s; 0: the largest P-wave speed of the model. A ground with a road gives its soil's: the
+  /// road's far faster P wave would make d0 several times the soil's, a layer far steeper than the soil's
+  /// waves are resolved for, whose energy then grows in long runs.
+  double speed_m_s = 0;
 };
 
 /// The layer's profile (built once) and its forces.
