@@ -4,15 +4,15 @@
 // (the moving-load run) and green (convolution with the wheel tracks' Green's functions; the first case of
 // a ground computes them into DIR/cache, later ones reuse them). Both records are low-passed by a zero-phase
 // 4th-order Butterworth at 0.8 f_max; per receiver it prints the relative L2 of vx, vy, vz together and of
-// vz, and the PPV_z and vector PPV differences; then the time of the Green's-function runs, of one
-// convolution and of each direct run.
+// vz, and the PPV_z and vector PPV differences, and which receivers miss the targets of 2 % in the L2 of the
+// velocity and 1 % in PPV_z; then the time of the Green's-function runs, of one convolution and of each
+// direct run.
 //
 //   ./build/default/bench/bench_green                              # 50 Hz, the 8 cases, the stage's defaults
 //   ./build/default/bench/bench_green --fmax-hz 25 --cases trapezoid:30:road,half-sine:60:none
 //   ./build/default/bench/bench_green --absorbing-layer-m auto      # both routes with the absorbing layer
-//   ./build/default/bench/bench_green --absorbing-kind pml --absorbing-layer-m 10 --absorbing-amplitude 0.0001
-//       --cases trapezoid:30:none,half-sine:60:none   # (one line) a PML: road-less cases (with the road's
-//                                                     # local time stepping it is refused)
+//   ./build/default/bench/bench_green --fmax-hz 25 --absorbing-kind pml --absorbing-layer-m 15
+//       --absorbing-amplitude 0.0001 --damping-model kelvin-voigt --load dynamic   # (one line) with a PML
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -33,6 +33,9 @@ namespace {
 
 using namespace roadvib;
 namespace fs = std::filesystem;
+
+/// The targets of the comparison: relative L2 of the velocity and the PPV_z difference, percent.
+constexpr double kTargetL2Pct = 2, kTargetPpvPct = 1;
 
 const std::vector<double>& col(const Table& t, const std::string& n) { return t.data[t.column(n)]; }
 
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
                 "dPPVvec_%", "PPVz_mm_s");
     nlohmann::json jc = {{"case", cs.name()}, {"direct_s", seconds[0]}, {"green_s", seconds[1]},
                          {"convolution_s", run[1]["green"]["convolution_s"]}, {"receivers", nlohmann::json::array()}};
+    std::vector<double> missed;  // receivers beyond the targets
     for (double d : dist) {
       const std::string r = stages::receiver_name(d);
       double num = 0, den = 0, numz = 0, denz = 0, pz[2] = {0, 0};
@@ -167,7 +171,15 @@ int main(int argc, char** argv) {
       const double dz = 100 * (pz[1] / pz[0] - 1), dv = 100 * (pv1 / pv0 - 1);
       std::printf("  %6g %10.2f %10.2f %+10.2f %+10.2f %10.4g\n", d, l2, l2z, dz, dv, 1e3 * pz[0]);
       jc["receivers"].push_back({{"d_m", d}, {"l2_v_pct", l2}, {"l2_vz_pct", l2z}, {"dppv_z_pct", dz}, {"dppv_vector_pct", dv}});
+      if (!(l2 <= kTargetL2Pct && std::abs(dz) <= kTargetPpvPct)) missed.push_back(d);
     }
+    std::string verdict = fmt::format("{} {:g} % in L2 and {:g} % in PPV_z", missed.empty() ? "within" : "not within",
+                                      kTargetL2Pct, kTargetPpvPct);
+    for (std::size_t i = 0; i < missed.size(); ++i) verdict += fmt::format("{}{:g}", i == 0 ? " at " : ", ", missed[i]);
+    verdict += missed.empty() ? " at every receiver" : " m";
+    lines.back() += "; " + verdict;
+    std::printf("  %s\n", verdict.c_str());
+    jc["receivers_missing_targets_m"] = missed;
     summary.push_back(jc);
   }
   std::ofstream(dir / "bench_green.json") << summary.dump(2) << "\n";
