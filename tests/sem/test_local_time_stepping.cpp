@@ -163,7 +163,7 @@ TEST(SemLocalTimeStepping, WithAPerfectlyMatchedLayerTheRoadStaysStableAndAbsorb
   std::printf("strip through the layer, %d substeps: relative L2 against the fine global step %.3g; energy %.3g J at "
               "%.2f s, %.3g J at %.2f s\n",
               plan.substeps, std::sqrt(e2 / r2), e_after_load, T, e_end, lts.t());
-  EXPECT_LT(std::sqrt(e2 / r2), 5e-3);
+  EXPECT_LT(std::sqrt(e2 / r2), 3e-3);  // measured 1.4e-3
   ASSERT_GT(e_after_load, 0);
-  EXPECT_LT(e_end, 1e-6 * e_after_load);
+  EXPECT_LT(e_end, 1e-7 * e_after_load);  // measured 3.1e-9
 }
