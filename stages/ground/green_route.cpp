@@ -51,7 +51,9 @@ std::string key_text(const GroundCase& c, const GroundSetup& s, const sem::Groun
   k += "patch_m = " + num(c.patch_l) + " x " + num(c.patch_w) + "\n";
   k += "fmax_hz = " + num(c.fmax) + "\norder = " + std::to_string(c.order) + "\npoints_per_wavelength = " + num(c.ppw) +
        "\nsize_m = " + num(c.size) + "\ndt_s = " + num(c.dt) + "\n";
-  k += "damping = " + c.damping + " " + num(s.damping_cutoff_hz) + "\nlocal_time_stepping = " + (c.lts ? "1" : "0") + "\n";
+  // Band-limited damping through two low-pass stages (ExplicitStepper): entries of the one-stage form are not used.
+  k += "damping = " + c.damping + " " + num(s.damping_cutoff_hz) + (s.damping_cutoff_hz > 0 ? " two_stage" : "") +
+       "\nlocal_time_stepping = " + (c.lts ? "1" : "0") + "\n";
   k += "margin_m = " + num(c.margin) + "\nbox_y_m = " + num(ms.y_min_m) + " " + num(ms.y_max_m) + "\ndepth_m = " +
        num(ms.depth_m) + "\n";
   k += "absorbing_layer = " + num(ms.absorbing_layer_m) + " " + num(ms.absorbing_amplitude) + " " +

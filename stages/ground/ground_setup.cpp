@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
@@ -285,19 +286,21 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
   for (const auto& l : out.resolution) std::printf("%s\n", l.c_str());
   if (fc > 0) {
     // Loss tangent and modulus of the band-limited model against Kelvin-Voigt (ExplicitStepper's header):
-    // M* = M (1 + i w beta / (1 + i w tau)); damping lower by 1 - 1 / (1 + (w tau)^2 + beta w^2 tau), speed
-    // higher by ~ beta w^2 tau / (2 (1 + (w tau)^2)).
-    auto lower = [&](double f) {
-      const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
-      return 100 * (1 - 1 / (1 + wt * wt + bw * wt));
+    // M* = M (1 + i w beta H), H = (1 + 3 x^2 - 2 i x^3) / (1 + x^2)^2, x = w T = 2 f / f_c; the loss tangent
+    // Im M* / Re M* against w beta, the speed from Re M* (to first order).
+    auto modulus = [&](double f) {
+      const double x = 2 * f / fc, bw = 2 * max_damping_ratio(model.box, f);
+      const std::complex<double> h = std::complex<double>(1 + 3 * x * x, -2 * x * x * x) / ((1 + x * x) * (1 + x * x));
+      return std::pair{bw, 1.0 + std::complex<double>(0, bw) * h};
     };
-    auto faster = [&](double f) {
-      const double wt = f / fc, bw = 2 * max_damping_ratio(model.box, f);
-      return 50 * bw * wt / (1 + wt * wt);
+    auto damping_pct = [&](double f) {
+      const auto [bw, m] = modulus(f);
+      return 100 * (m.imag() / m.real() / bw - 1);
     };
-    std::printf("  damping model: band-limited at %g Hz (the paper's Kelvin-Voigt below it; damping %.2f %% lower and waves "
-                "%.2f %% faster than the paper's at %g Hz, %.1f %% and %.2f %% at f_max)\n",
-                fc, lower(c.eta_f), faster(c.eta_f), c.eta_f, lower(c.fmax), faster(c.fmax));
+    auto speed_pct = [&](double f) { return 50 * (modulus(f).second.real() - 1); };
+    std::printf("  damping model: band-limited at %g Hz (the paper's Kelvin-Voigt below it; damping %+.2f %% and wave "
+                "speed %+.3f %% against the paper's at %g Hz, %+.1f %% and %+.2f %% at f_max)\n",
+                fc, damping_pct(c.eta_f), speed_pct(c.eta_f), c.eta_f, damping_pct(c.fmax), speed_pct(c.fmax));
   } else {
     std::printf("  damping model: Kelvin-Voigt (the paper's beta K at every frequency)\n");
   }

@@ -73,8 +73,9 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("ramp_s", c.ramp, "raised-cosine switch-on of the loads, s");
   s.add("viscous_springs", c.springs, "springs of the viscous-spring boundary on the absorbing faces (sustained loads)");
   s.add("damping_model", c.damping,
-           "band-limited (beta K on the velocity low-passed at the cut-off: the paper's Kelvin-Voigt damping below it, a "
-           "3x larger explicit step) | kelvin-voigt (the paper's beta K at every frequency)");
+           "band-limited (beta K on the velocity through a two-stage low-pass at the cut-off, with no first-order phase: the "
+           "paper's Kelvin-Voigt damping below it, a 3x larger explicit step) | kelvin-voigt (the paper's beta K at every "
+           "frequency)");
   s.add("absorbing_layer_m", c.absorbing_layer,
         "absorbing layer added outside the margins (mass-proportional damping growing towards the box's faces), m | "
         "auto (7.5 shear wavelengths at f_max of the slowest soil layer) | none");

@@ -4,8 +4,9 @@
 // Kelvin-Voigt medium, |U2 / U1| = exp(-Im(k) d), k = omega sqrt(rho / (M (1 + i omega beta))), M = rho Cp^2,
 // i.e. a loss factor eta(f) = 2 pi f beta (paper eqs. 1-3); (3) with the
 // band-limited damping (cut-off f_c) the ratio matches the closed form of its complex modulus
-// M (1 + i omega beta / (1 + i omega tau)), tau = 1 / (2 pi f_c), is Kelvin-Voigt well inside the band,
-// and runs on a stable step several times the Kelvin-Voigt one.
+// M (1 + i omega beta H), H = (1 + 3 x^2 - 2 i x^3) / (1 + x^2)^2, x = omega T, T = 2 tau = 1 / (pi f_c)
+// (explicit_stepper.hpp), is Kelvin-Voigt inside the band, and runs on a stable step several times the
+// Kelvin-Voigt one.
 #include <cmath>
 #include <complex>
 #include <gtest/gtest.h>
@@ -97,25 +98,36 @@ TEST(SemPlaneWave, StiffnessProportionalDampingDecayMatchesKelvinVoigt) {
 }
 
 TEST(SemPlaneWave, BandLimitedDampingMatchesItsModulusAndKelvinVoigtInBand) {
-  const double z1 = -10, z2 = -40, beta = 1e-3, fc = 150, tau = 1 / (2 * std::numbers::pi * fc);
+  // f_c = 8 f_max as ground_response sets it, f_max = 25 Hz here.
+  const double z1 = -10, z2 = -40, beta = 1e-3, fc = 200, tau = 1 / (2 * std::numbers::pi * fc);
   double dt_band = 0, dt_kv = 0;
   const auto c = run_column(beta, z1, z2, tau, &dt_band);
-  (void)run_column(beta, z1, z1 + 1, 0, &dt_kv);
+  const auto kvc = run_column(beta, z1, z2, 0, &dt_kv);
   std::printf("explicit step: Kelvin-Voigt %.3g s, band-limited at %g Hz %.3g s (x %.2f)\n", dt_kv, fc, dt_band, dt_band / dt_kv);
   EXPECT_GT(dt_band, 2 * dt_kv);
   const double rho = 1900, M = rho * 300.0 * 300.0;
+  const auto k_of = [&](double w, cd h) { return w * std::sqrt(rho / (M * (1.0 + cd(0, w * beta) * h))); };
   for (double f : {8.0, 15.0, 25.0}) {
     const double w = 2 * std::numbers::pi * f;
-    const cd k_band = w * std::sqrt(rho / (M * (1.0 + cd(0, w * beta) / cd(1, w * tau))));
-    const cd k_kv = w * std::sqrt(rho / (M * cd(1, w * beta)));
-    const double expect = std::exp(-std::abs(k_band.imag()) * 30), kv = std::exp(-std::abs(k_kv.imag()) * 30);
-    const double got = std::abs(dft(c.t, c.v2, f) / dft(c.t, c.v1, f));
-    std::printf("f = %4.1f Hz: amplitude ratio over 30 m %.5f (band-limited closed form %.5f, Kelvin-Voigt %.5f)\n", f, got,
-                expect, kv);
-    EXPECT_NEAR(got / expect, 1.0, 0.01) << f;
-    // Well inside the band the model is the paper's: at 8 Hz (f / f_c = 0.05) within 1 % of Kelvin-Voigt.
-    if (f < 10) {
-      EXPECT_NEAR(got / kv, 1.0, 0.01) << f;
+    // The two stages' response as updated (explicit_stepper.hpp): L = (1 - e) / (1 - e z^-1), z = exp(i omega dt),
+    // e = exp(-dt / T), H = 2 L - L^2, against the Kelvin-Voigt run's H = 1 (both lag by the same half step).
+    const double e = std::exp(-dt_band / (2 * tau));
+    const cd l = (1 - e) / (1.0 - e * std::exp(cd(0, -w * dt_band))), h = 2.0 * l - l * l;
+    const cd k_band = k_of(w, h), k_kv = k_of(w, 1);
+    const cd predicted = std::exp(cd(0, -1) * (k_band - k_kv) * 30.0);  // band-limited over Kelvin-Voigt, over 30 m
+    const cd ratio = dft(c.t, c.v2, f) / dft(c.t, c.v1, f), ratio_kv = dft(kvc.t, kvc.v2, f) / dft(kvc.t, kvc.v1, f);
+    const double got = std::abs(ratio / ratio_kv), phase = std::arg(ratio / ratio_kv);
+    // One low-pass stage of tau would stiffen the modulus by omega beta (omega tau): a phase of
+    // omega beta (omega tau) / 2 of omega d / Cp over d = 30 m.
+    const double one_stage = w * beta * w * tau / 2 * w * 30 / 300;
+    std::printf("f = %4.1f Hz: over 30 m, band-limited against Kelvin-Voigt: amplitude %.5f (the filter's closed form "
+                "%.5f), phase %.2e rad (closed form %.2e; one low-pass stage: %.2e)\n",
+                f, got, std::abs(predicted), phase, std::arg(predicted), one_stage);
+    EXPECT_NEAR(got / std::abs(predicted), 1.0, 0.01) << f;
+    EXPECT_LT(std::abs(phase), 0.5 * one_stage) << f;
+    // Inside the band the model is the paper's: within 1 % of Kelvin-Voigt up to f_c / 13.
+    if (f < 16) {
+      EXPECT_NEAR(got, 1.0, 0.01) << f;
     }
   }
 }

@@ -3,7 +3,8 @@
 // oscillates by O((omega dt)^2)); (2) the absorbing faces: energy left inside after the direct waves have
 // left is below 5 % of what stays inside a fixed border; (3) a step above the stable limit is an
 // InputError naming --dt-s, and the power-iteration estimate of omega_max is below the Gershgorin bound
-// and close to it from below; (4) motion that is no longer finite stops the run with the time and the step.
+// and close to it from below; (4) motion that is no longer finite stops the run with the time and the step;
+// (5) the band-limited damping's two stages run stably up to their bound and blow up 15 % above it.
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -155,4 +156,35 @@ TEST(SemStepping, UnstableStepStopsTheRunAtTheFirstNonFiniteStep) {
   EXPECT_NE(message.find("unstable"), std::string::npos) << message;
   EXPECT_NE(message.find("--dt-s"), std::string::npos) << message;
   EXPECT_NE(message.find("first at the node at x = "), std::string::npos) << message;
+}
+
+TEST(SemStepping, BandLimitedDampingIsStableUpToItsBoundAndNotFarAbove) {
+  // The two low-pass stages' bound dt = 2 / (omega_max sqrt(1 + beta / tau)) (explicit_stepper.hpp), at the
+  // ratios of ground_response's runs (tau about twice the step, beta / tau = 1.6).
+  BoxGrid g;
+  g.order = 4;
+  g.x_m = partition(0, 6, 2), g.y_m = partition(0, 6, 2), g.z_m = partition(-6, 0, 2);
+  g.faces = {Face::symmetry, Face::absorbing, Face::symmetry, Face::absorbing, Face::absorbing};
+  const ElasticBox undamped(g, {fem::Material::from_speeds("soil", 150, 300, 1900, 0, "soil")},
+                            std::vector<std::uint16_t>(g.n_elements(), 0));
+  const double l600 = max_eigenvalue(undamped, 600), tau = 2 * 2 / std::sqrt(l600), beta = 1.6 * tau;
+  const ElasticBox box(g, {fem::Material::from_speeds("soil", 150, 300, 1900, beta, "soil")},
+                       std::vector<std::uint16_t>(g.n_elements(), 0));
+  const double bound = stable_step_s(box, l600, tau);
+  EXPECT_NEAR(bound, 2 / std::sqrt(l600 * (1 + beta / tau)), 1e-9 * bound);
+  auto run = [&](double dt) {
+    ExplicitStepper s(box, dt, l600 / 1.5, tau);  // told a smaller omega_max: the check lets every dt through
+    double umax = 0;
+    try {
+      for (int i = 0; i < 3000; ++i) s.step({{origin_dof_z(box), i < 5 ? -100.0 : 0.0}});
+    } catch (const std::runtime_error&) {  // the motion stopped being finite
+      return std::numeric_limits<double>::infinity();
+    }
+    for (double v : s.u()) umax = std::max(umax, std::abs(v));
+    return umax;
+  };
+  const double at = run(0.99 * bound), above = run(1.15 * bound);
+  std::printf("band-limited damping: max |u| after 3000 steps at 0.99 of the bound %.3g m, at 1.15 of it %.3g m\n", at, above);
+  EXPECT_LT(at, 1e-3);
+  EXPECT_GT(above, 1.0);
 }

@@ -3,7 +3,7 @@
 // interrupted part way (its load throws Interrupted, as a signal seen there would) keeps a checkpoint of its
 // last whole step, and resumed from it records exactly the same series and writes the same snapshot files as
 // a run that was never stopped; a complete run's checkpoint resumes to the same records at once; a checkpoint of another run and a
-// damaged one are refused naming --resume.
+// damaged one, or one of the earlier format, are refused naming --resume.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,5 +140,14 @@ TEST(RunCheckpoint, ACheckpointOfAnotherRunOrADamagedOneIsRefused) {
   const std::string damaged = roadvib::test::input_error([&] { run(st, c, scratch("c"), 0); }).what();
   EXPECT_NE(damaged.find("--resume"), std::string::npos) << damaged;
   EXPECT_NE(damaged.find("damaged"), std::string::npos) << damaged;
+  // A checkpoint of the earlier format (one low-pass stage of the damping): refused as such, not as damaged.
+  {
+    std::fstream f(c.checkpoint.file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(0);
+    f << "roadvib-checkpoint-1\n";
+  }
+  const std::string older = roadvib::test::input_error([&] { run(st, c, scratch("d"), 0); }).what();
+  EXPECT_NE(older.find("--resume"), std::string::npos) << older;
+  EXPECT_NE(older.find("older roadvib"), std::string::npos) << older;
   fs::remove_all(scratch(""));
 }

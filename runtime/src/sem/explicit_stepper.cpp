@@ -177,8 +177,8 @@ LtsPlan plan_local_time_stepping(const ElasticBox& box, const std::vector<std::u
 
 void ExplicitStepper::init_factors(double tau) {
   require(tau >= 0, "damping cut-off", "the low-pass time constant must not be negative");
-  tau_ = tau, relax_ = tau > 0 ? std::exp(-dt_ / tau) : 0;
-  if (tau > 0) vf_.assign(box_.n_dofs(), 0);
+  tau_ = tau, relax_ = tau > 0 ? std::exp(-dt_ / (2 * tau)) : 0;  // the stages' T = 2 tau (header)
+  if (tau > 0) vf_.assign(box_.n_dofs(), 0), w2_.assign(box_.n_dofs(), 0);
   if (box_.halo()) v_halo_ = box_.halo()->upper_plane_pattern();
   const std::size_t n = box_.n_dofs();
   u_.assign(n, 0), u_prev_.assign(n, 0), v_.assign(n, 0), v_prev_.assign(n, 0), r_.assign(n, 0);
@@ -370,7 +370,11 @@ void ExplicitStepper::update(std::size_t n) {
     v_[i] = a_[i] * v_prev_[i] + b_[i] * r_[i];
     u_prev_[i] = u_[i];
     u_[i] += dt_ * v_[i];
-    if (band) vf_[i] = e * vf_[i] + (1 - e) * v_[i];
+    if (band) {  // the first stage from w = 2 w1 - w2: one array less to carry
+      const double w1 = e * 0.5 * (vf_[i] + w2_[i]) + (1 - e) * v_[i];
+      w2_[i] = e * w2_[i] + (1 - e) * w1;
+      vf_[i] = 2 * w1 - w2_[i];
+    }
     bad |= !std::isfinite(v_[i]);
   }
   t_ += dt_;
@@ -450,13 +454,14 @@ void ExplicitStepper::write_state(CheckpointWriter& w) const {
   w.put(t_), w.put(std::uint64_t(steps_));
   w.put(std::span<const double>(u_)), w.put(std::span<const double>(u_prev_));
   w.put(std::span<const double>(v_)), w.put(std::span<const double>(v_prev_));
-  w.put(std::span<const double>(vf_));
+  w.put(std::span<const double>(vf_)), w.put(std::span<const double>(w2_));
   if (box_.pml()) PerfectlyMatchedLayer::write_state(pml_, w);
 }
 
 void ExplicitStepper::read_state(CheckpointReader& r) {
   t_ = r.get_double(), steps_ = std::size_t(r.get_u64());
   r.get_into(u_), r.get_into(u_prev_), r.get_into(v_), r.get_into(v_prev_), r.get_into(vf_);
+  r.get_into(w2_);
   if (box_.pml()) PerfectlyMatchedLayer::read_state(pml_, r);
 }
 

@@ -15,7 +15,9 @@ namespace roadvib::sem {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr char kFormat[] = "roadvib-checkpoint-1\n";
+// Format 2: the band-limited damping's state is its two low-pass stages (format 1 had one).
+constexpr char kFormat[] = "roadvib-checkpoint-2\n";
+constexpr char kFormat1[] = "roadvib-checkpoint-1\n";
 static_assert(std::endian::native == std::endian::little, "checkpoints are written little-endian");
 }  // namespace
 
@@ -72,7 +74,12 @@ CheckpointReader::CheckpointReader(fs::path file, std::string item)
   f_ = std::fopen(file_.c_str(), "rb");
   if (!f_) throw InputError(item_, "cannot read the checkpoint " + file_.string() + ": " + std::strerror(errno));
   char head[sizeof kFormat - 1];
-  if (std::fread(head, 1, sizeof head, f_) != sizeof head || std::memcmp(head, kFormat, sizeof head) != 0)
+  const bool read = std::fread(head, 1, sizeof head, f_) == sizeof head;
+  if (read && std::memcmp(head, kFormat1, sizeof head) == 0)
+    throw InputError(item_, "the checkpoint " + file_.string() +
+                                " was written by an older roadvib (checkpoint format 1), whose state this one cannot "
+                                "continue: start the run again without --resume");
+  if (!read || std::memcmp(head, kFormat, sizeof head) != 0)
     damaged("it does not start with the format line of a roadvib checkpoint");
   hash_ = fnv1a_update(hash_, head, sizeof head);
 }

@@ -31,7 +31,7 @@ struct BoxStepCost {
 
 /// Times one step on `box` by ExplicitStepper::unchecked (its arrays are released here, before the run's
 /// stepper allocates: the peak memory is not raised). fine_element: the local time stepping's fine elements
-/// (empty: none) with `substeps`; band_limited: the stepper keeps a low-passed velocity.
+/// (empty: none) with `substeps`; band_limited: the stepper keeps the damping's two low-pass stages.
 BoxStepCost time_box_step(const ElasticBox& box, const std::vector<std::uint8_t>& fine_element = {}, int substeps = 1,
                           bool band_limited = false);
 

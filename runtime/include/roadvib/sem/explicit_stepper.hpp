@@ -11,12 +11,17 @@
 // the damped elements alone with their largest beta, and the undamped bound 2 / omega_max all elements:
 // a stiff undamped asphalt does not combine with the soil's beta.
 //
-// Band-limited damping (optional, damping_tau_s > 0: damping only the resolved band):
-// the damping force acts on the velocity low-passed at f_c = 1 / (2 pi tau), beta K w with tau w' + w = v,
-// a standard linear solid whose complex modulus K (1 + i omega beta / (1 + i omega tau)) is the paper's
-// Kelvin-Voigt K (1 + i omega beta) (eqs. 1-3) to O(omega tau) below f_c, while the modes above f_c see a
-// stiffness K (1 + beta / tau) instead of an overdamping: dt <= 2 / (omega_d sqrt(1 + beta / tau)) in place
-// of the Kelvin-Voigt bound (exact for the update w_{n+1/2} = e w_{n-1/2} + (1 - e) v_{n+1/2}, e = exp(-dt/tau)).
+// Band-limited damping (optional, damping_tau_s = tau > 0: damping only the resolved band): the damping force
+// acts on the velocity through a two-stage low-pass, beta K w with w = 2 w1 - w2, T w1' + w1 = v, T w2' + w2 = w1,
+// T = 2 tau: w = (2 L - L^2) v with L = 1 / (1 + i omega T). Below f_c = 1 / (2 pi tau) the complex modulus
+// K (1 + i omega beta H), H = (1 + 3 x^2 - 2 i x^3) / (1 + x^2)^2, x = omega T, is the paper's Kelvin-Voigt
+// K (1 + i omega beta) (eqs. 1-3) with no first-order phase: the damping is x^2 too large and the stiffness
+// omega beta 2 x^3 too large, where one stage 1 / (1 + i omega tau) stiffens by omega beta (omega tau), which grows
+// with distance as a phase error. The modes above f_c see a stiffness K (1 + 2 beta / T) = K (1 + beta / tau),
+// as with one stage of tau, instead of an overdamping: dt <= 2 / (omega_d sqrt(1 + beta / tau)) in place of the
+// Kelvin-Voigt bound. The stages are updated as w1_{n+1/2} = e w1_{n-1/2} + (1 - e) v_{n+1/2},
+// w2_{n+1/2} = e w2_{n-1/2} + (1 - e) w1_{n+1/2}, e = exp(-dt / T); for one stage that bound is exact, for the
+// two a single mode's recurrence stays stable 1-3.4 % beyond it (at beta / tau = 1.6 and tau / dt from 1.3 to 4).
 //
 // A perfectly matched layer (optional, ElasticBox::add_perfectly_matched_layer) adds its memory forces at step n,
 // from u_n and the damped velocity, once per step, and its real stretch scales its nodes' mass in the update
@@ -103,7 +108,7 @@ class ExplicitStepper {
   /// is not finite, else an unstable step), so that a run stops instead of writing NaN.
   void step(const std::vector<std::pair<std::size_t, double>>& f_ext);
 
-  /// The state carried from step to step (u, u_prev, v, v_prev, the low-passed velocity, t, the step count),
+  /// The state carried from step to step (u, u_prev, v, v_prev, the damping's two stages, t, the step count),
   /// for checkpoints: read_state continues exactly where write_state was called.
   void write_state(CheckpointWriter& w) const;
   void read_state(CheckpointReader& r);
@@ -130,7 +135,7 @@ class ExplicitStepper {
   std::vector<std::uint8_t> init_local_time_stepping(const LocalTimeStepping& lts);
   [[noreturn]] void report_non_finite(const std::vector<std::pair<std::size_t, double>>& f_ext) const;
   std::string dof_position(std::size_t dof) const;  // "(x, y, z) m, direction"
-  void update(std::size_t n);  // v, u (and the low-passed velocity) from r_
+  void update(std::size_t n);  // v, u (and the damping's stages) from r_
   /// r (forces of the coarse step, dashpots aside) -> M a_n of the LTS scheme on the substep DOFs.
   void fine_substeps(const double* u, std::vector<double>& r);
   double lts_operator_eigenvalue(int iterations);
@@ -141,7 +146,8 @@ class ExplicitStepper {
   std::size_t steps_ = 0;
   std::vector<double> u_, u_prev_, v_, v_prev_, r_, a_, b_;  // a_, b_: per-DOF update factors
   std::vector<double> mass_;  // per node: the box's mass, scaled in a perfectly matched layer
-  std::vector<double> vf_;  // band-limited damping: the low-passed velocity w_{n+1/2}
+  std::vector<double> vf_;  // band-limited damping: the velocity beta K acts on, w_{n+1/2} = 2 w1 - w2
+  std::vector<double> w2_;  // its second low-pass stage (the first is (vf_ + w2_) / 2)
   // Local time stepping: fine DOFs (P), the DOFs the substeps touch (S), the elements touching a fine DOF.
   ElementSet touch_fine_;
   std::vector<std::size_t> fine_dofs_, sub_dofs_;
