@@ -12,7 +12,7 @@ BoxMemoryEstimate estimate_box_memory(std::size_t n_nodes, std::size_t n_steps, 
   BoxMemoryEstimate e;
   // ElasticBox: mass per node; dashpot, spring, layer damping per DOF (doubles); constraints (bytes).
   e.model_mb = (8.0 * double(n_nodes) + dofs * (3 * 8.0 + 1)) / MB;
-  // ExplicitStepper: 7 doubles per DOF, + the low-passed velocity, + (with LTS) up to 6 work arrays on the
+  // ExplicitStepper: 7 doubles per DOF, + the damping's two low-pass stages, + (with LTS) up to 6 work arrays on the
   // fine part, bounded here by the whole model.
   e.stepper_mb = (dofs * 8.0 * (7 + (band_limited ? 2 : 0) + (lts ? 1 : 0)) + 8.0 * double(pml_values)) / MB;
   e.records_mb = double(n_steps) * (9.0 * double(n_receivers) + 1) * 8.0 / MB;

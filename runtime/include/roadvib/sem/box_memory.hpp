@@ -1,8 +1,8 @@
 // What a spectral-element box run will take in memory, from its sizes before the stepper allocates: the
 // box's per-node and per-DOF arrays (mass; dashpots, springs, layer damping, constraints), the stepper's
 // per-DOF state (u_n, u_{n-1}, v_{n+1/2}, v_{n-1/2}, the force, two update factors; the damped velocity and
-// the second low-pass stage of band-limited damping; the local time stepping's work arrays), the receivers' records (9 components and the
-// time per receiver and step, doubles), a perfectly matched layer's memory variables and the program's own base. Checked against the measured peak by a test.
+// the second low-pass stage of band-limited damping; the local time stepping's work arrays), the receivers'
+// records (9 components and the time per receiver and step, doubles), a perfectly matched layer's memory variables and the program's own base. Checked against the measured peak by a test.
 #pragma once
 
 #include <cstddef>
