@@ -278,7 +278,7 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
                          const sem::GroundSteps& steps, std::size_t n_records, std::size_t n_receivers, std::size_t runs,
                          std::size_t n_steps, const Estimate& extra) {
   ModelReport out;
-  const double fc = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
+  const double fc = s.damping_cutoff_hz;
   const auto report = sem::box_resolution(model.box, c.fmax, c.eta_f, steps.dt_s,
                                           steps.fine_element.empty() ? nullptr : &steps.fine_element, steps.substeps);
   out.resolution = ground::format_resolution(report);

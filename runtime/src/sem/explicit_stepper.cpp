@@ -413,8 +413,8 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
   if (const Halo* halo = box_.halo()) {  // a slab's ghosts from their owners (slab_partition.hpp)
     halo->update_ghosts(u_.data());
     if (tau_ > 0) {
-      // The elements read the low-passed velocity; the velocity itself only where receivers read it, in the
-      // owned elements: their one ghost plane is the upper one.
+      // The elements read the damped velocity (the stages' output); the velocity itself only where receivers
+      // read it, in the owned elements: their one ghost plane is the upper one.
       halo->update_ghosts(vf_.data());
       halo->update_ghosts(v_.data(), v_halo_);
     } else {
