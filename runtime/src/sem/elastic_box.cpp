@@ -2,6 +2,8 @@
 // layer inside them, symmetry constraints, and the coloured, OpenMP-parallel element loop around the brick kernel.
 #include "roadvib/sem/elastic_box.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -85,26 +87,44 @@ struct ForceLoop {
     K::scatter_subtract(nxn, nyn, x0, y0, z0, fe, f);
   }
 
-  /// All elements, in 8 colours (parity of the element indices): no two elements of a colour share a node.
+  /// All elements, in 8 colours (parity of the element indices): no two elements of a colour share a node, so
+  /// each node's sum runs in the colour order whatever the number of threads. Each thread takes a run of the
+  /// colour's (ey, ez) rows that holds an even share of its non-void elements (a void element costs nothing,
+  /// and whole rows of them lie beside the road), in one parallel region with a barrier between colours.
   void all(const double* u, const double* v, double* f, bool damped_only) const {
     const long nex = long(g.nex()), ney = long(g.ney()), nez = long(g.nez()), off = long(box.colour_x_offset());
-    for (int colour = 0; colour < 8; ++colour) {
-      const long cx = colour & 1, cy = (colour >> 1) & 1, cz = (colour >> 2) & 1;
-      const long my = (ney - cy + 1) / 2, mz = (nez - cz + 1) / 2;
-#pragma omp parallel for collapse(2) schedule(static) if (nex * ney * nez >= 256)
-      for (long iz = 0; iz < mz; ++iz)
-        for (long iy = 0; iy < my; ++iy) {
-          const long ez = cz + 2 * iz, ey = cy + 2 * iy;
-          for (long ex = (cx + off) & 1; ex < nex; ex += 2) element(std::size_t(ex), std::size_t(ey), std::size_t(ez), u, v, f, damped_only);
-        }
+#pragma omp parallel if (nex * ney * nez >= 256)
+    {
+      const long nt = omp_get_num_threads(), t = omp_get_thread_num();
+      for (int colour = 0; colour < 8; ++colour) {
+        const long cx = colour & 1, cy = (colour >> 1) & 1, cz = (colour >> 2) & 1, px = (cx + off) & 1;
+        const long my = (ney - cy + 1) / 2, mz = (nez - cz + 1) / 2;
+        auto work = [&](long iz, long iy) { return long(box.solid_in_row(std::size_t(px), std::size_t(cy + 2 * iy), std::size_t(cz + 2 * iz))); };
+        long total = 0;
+        for (long iz = 0; iz < mz; ++iz)
+          for (long iy = 0; iy < my; ++iy) total += work(iz, iy);
+        const long lo = t * total / nt, hi = (t + 1) * total / nt;  // this thread's share of the work
+        long before = 0;  // the work of the rows before this one
+        for (long iz = 0; iz < mz && before < hi; ++iz)
+          for (long iy = 0; iy < my && before < hi; ++iy) {
+            const long w = work(iz, iy);
+            if (w > 0 && before >= lo) {
+              const long ez = cz + 2 * iz, ey = cy + 2 * iy;
+              for (long ex = px; ex < nex; ex += 2) element(std::size_t(ex), std::size_t(ey), std::size_t(ez), u, v, f, damped_only);
+            }
+            before += w;
+          }
+#pragma omp barrier
+      }
     }
   }
 
-  /// The elements of a set, colour by colour.
+  /// The elements of a set, colour by colour, in one parallel region (a barrier between colours).
   void subset(const ElementSet& set, const double* u, const double* v, double* f) const {
+#pragma omp parallel if (set.size() >= 64)
     for (const auto& list : set.by_colour) {
       const long n = long(list.size());
-#pragma omp parallel for schedule(static) if (n >= 8)
+#pragma omp for schedule(static)
       for (long i = 0; i < n; ++i) {
         const std::size_t e = list[std::size_t(i)];
         const std::size_t ex = e % g.nex(), ey = (e / g.nex()) % g.ney(), ez = e / (g.nex() * g.ney());
@@ -126,6 +146,11 @@ ElasticBox::ElasticBox(BoxGrid grid, std::vector<fem::Material> regions, std::ve
   for (auto r : region_)
     if (r >= regions_.size() && r != kVoid) throw std::invalid_argument("ElasticBox: region index out of range");
   for (const auto& m : regions_) has_beta_ = has_beta_ || m.beta_s > 0;
+  for (auto& row : solid_in_row_) row.assign(g.ney() * g.nez(), 0);
+  for (std::size_t ez = 0; ez < g.nez(); ++ez)
+    for (std::size_t ey = 0; ey < g.ney(); ++ey)
+      for (std::size_t ex = 0; ex < g.nex(); ++ex)
+        if (region_[g.element(ex, ey, ez)] != kVoid) ++solid_in_row_[ex & 1][ey + g.ney() * ez];
   if (!layered.empty()) {
     layer_index_.assign(g.n_elements(), kUniform);
     for (auto& l : layered) {

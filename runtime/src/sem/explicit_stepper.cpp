@@ -385,13 +385,24 @@ void ExplicitStepper::step(const std::vector<std::pair<std::size_t, double>>& f_
   const std::size_t n = u_.size();
   const auto& kb = box_.boundary_spring_n_m();
   std::swap(v_prev_, v_);  // v_prev_ = v_{n-1/2}
-  std::fill(r_.begin(), r_.end(), 0.0);
+  const bool lts = !fine_dofs_.empty();
+  // The coarse step sees u with its fine DOFs zeroed; the substeps add the fine part (see the header).
+#pragma omp parallel if (n >= 100000)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      r_[i] = 0;
+      if (lts) uc_[i] = u_[i];
+    }
+    if (lts) {
+      const long nf = long(fine_dofs_.size());
+#pragma omp for schedule(static)
+      for (long k = 0; k < nf; ++k) uc_[fine_dofs_[std::size_t(k)]] = 0;
+    }
+  }
   for (const auto& [i, f] : f_ext) r_[i] += f;
   const double* damped_velocity = tau_ > 0 ? vf_.data() : v_prev_.data();  // beta K acts on it
-  if (!fine_dofs_.empty()) {
-    // The coarse step sees u with its fine DOFs zeroed; the substeps add the fine part (see the header).
-    std::copy(u_.begin(), u_.end(), uc_.begin());
-    for (std::size_t i : fine_dofs_) uc_[i] = 0;
+  if (lts) {
     box_.subtract_internal_force(uc_.data(), damped_velocity, r_.data());
 #pragma omp parallel for schedule(static) if (n >= 100000)
     for (std::size_t i = 0; i < n; ++i) r_[i] -= kb[i] * u_[i];

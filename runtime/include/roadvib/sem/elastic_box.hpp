@@ -149,6 +149,12 @@ class ElasticBox {
   /// order (and its results equal the whole box's bit for bit).
   std::size_t colour_x_offset() const { return colour_x_offset_; }
 
+  /// The non-void elements of the x parity p (of the local ex) in the element row (ey, ez): the work of a row in
+  /// the element loops, by which they split each colour between threads.
+  std::uint32_t solid_in_row(std::size_t p, std::size_t ey, std::size_t ez) const {
+    return solid_in_row_[p][ey + grid_.ney() * ez];
+  }
+
   /// DOF index of component c (0 x, 1 y, 2 z) of grid node n.
   static std::size_t dof(std::size_t node, int c) { return 3 * node + std::size_t(c); }
 
@@ -167,6 +173,7 @@ class ElasticBox {
   std::shared_ptr<const Halo> halo_;
   std::size_t colour_x_offset_ = 0;
   std::vector<std::uint8_t> fixed_;
+  std::array<std::vector<std::uint32_t>, 2> solid_in_row_;  // per x parity, per (ey, ez) row
   bool has_beta_ = false;
 };
 
