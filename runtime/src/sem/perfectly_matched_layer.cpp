@@ -53,8 +53,48 @@ void pml_element_forces(const PmlLoop<N>& loop, const ElasticBox& box, const Per
     lam[std::size_t(k)] = m.lambda_Pa(), mu[std::size_t(k)] = m.mu_Pa();
   }
   const double dt = st.dt_s, ea = st.decay_alpha;
-  const bool two = el.axes >= 2;
   const std::size_t stride = PerfectlyMatchedLayer::point_values(el.axes), idx0[3] = {x0, y0, z0};
+  if (el.axes == 1) {
+    // One stretched axis m (a face of the layer): d_i = 0 and kappa_i = 1 on the others, so the terms below
+    // that they multiply vanish and F[G] is needed of the columns j != m only. The same sums as the general
+    // path without its zero terms.
+    const int m = el.slot[0] == 0 ? 0 : el.slot[1] == 0 ? 1 : 2;
+    for (int q = 0; q < Q; ++q) {
+      const int qi[3] = {q % P, (q / P) % P, q / (P * P)};
+      const std::size_t im = idx0[m] + std::size_t(qi[m]);
+      const double dm = d_axis[std::size_t(m)][im], km = k_axis[std::size_t(m)][im];
+      double G[3][3];
+      for (int c = 0; c < 3; ++c) G[c][0] = gx[c][q], G[c][1] = gy[c][q], G[c][2] = gz[c][q];
+      double* x = st.chi_gradient.data() + el.offset + std::size_t(q) * stride;
+      double F1[3][3] = {}, dc[3][3];
+      for (int j = 0; j < 3; ++j) {
+        if (j == m) continue;
+        for (int k = 0; k < 3; ++k) {
+          F1[k][j] = filter(x[3 * k + j], ea, dt, G[k][j]);
+          dc[j][k] = km * (G[k][j] + dm * F1[k][j]) - G[k][j];  // c_jj = s_m for j != m
+        }
+      }
+      const double eb = st.decay_beta[std::size_t(m)][im], inv = 1 / km;
+      for (int k = 0; k < 3; ++k)  // c_mm = 1 / s_m
+        dc[m][k] = inv * (G[k][m] - dm * filter(x[9 + k], eb, dt, G[k][m])) - G[k][m];
+      // (s_m - 1)[G], the c_ik of the pairs (i, k) whose third axis is m; zero for the other pairs.
+      const auto ds = [&](int k, int l) { return (km - 1) * G[k][l] + km * dm * F1[k][l]; };
+      const int a = (m + 1) % 3, b = (m + 2) % 3;
+      const double la = lam[std::size_t(qi[2])], mu_q = mu[std::size_t(qi[2])];
+      double dF[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) dF[i][j] = mu_q * (dc[j][i] + (i == j ? dc[j][j] : 3 - i - j == m ? ds(j, i) : 0.0));
+      dF[m][m] += la * dc[m][m];
+      dF[a][a] += la * (dc[a][a] + ds(b, b));
+      dF[b][b] += la * (dc[b][b] + ds(a, a));
+      const double W = loop.kern.w3[q] * detJ;
+      for (int k = 0; k < 3; ++k) tx[k][q] = W * sx * dF[k][0], ty[k][q] = W * sy * dF[k][1], tz[k][q] = W * sz * dF[k][2];
+    }
+    loop.kern.divergence(tx, ty, tz, fe);
+    K::scatter_subtract(g.nxn(), g.nyn(), x0, y0, z0, fe, f);
+    return;
+  }
+  const bool two = el.axes >= 2;
   for (int q = 0; q < Q; ++q) {
     const int qi[3] = {q % P, (q / P) % P, q / (P * P)};
     double d[3], kap[3];  // d_i / kappa_i and kappa_i
@@ -215,12 +255,15 @@ PerfectlyMatchedLayer::State PerfectlyMatchedLayer::initial_state(double dt) con
 
 void PerfectlyMatchedLayer::add_forces(const ElasticBox& box, const double* u, const double* v, State& st,
                                        double* f) const {
-  // Stiffness side, by colour (parity of the element indices) so that threads never write the same node.
+  // Stiffness side, by colour (parity of the element indices) so that threads never write the same node, in
+  // one parallel region; an element's work grows with its stretched axes, so the threads take them in small
+  // chunks as they come free.
   with_pml_order(box, [&](const auto& loop) {
     constexpr int N = std::remove_cvref_t<decltype(loop)>::K::P - 1;
+#pragma omp parallel if (elements_.size() >= 16)
     for (const auto& list : by_colour_) {
       const long ne = long(list.size());
-#pragma omp parallel for schedule(static) if (ne >= 16)
+#pragma omp for schedule(dynamic, 4)
       for (long i = 0; i < ne; ++i) pml_element_forces<N>(loop, box, elements_[list[std::size_t(i)]], d_axis_, k_axis_, st, u, v, f);
     }
   });
