@@ -31,6 +31,80 @@ struct PmlLoop {
   return chi - 0.5 * dt * g;
 }
 
+/// The memory part dF of the stretched stress at one point of a face element, whose one stretched axis m has
+/// d_m / kappa_m = dm, kappa_m = km and the 1 / s_m filter's decay eb: d_i = 0 and kappa_i = 1 on the other
+/// axes, so the general point's terms they multiply vanish and F[G] is needed of the columns j != m only. The
+/// same sums as general_memory_stress without its zero terms. x: the point's memory variables (advanced).
+[[gnu::always_inline]] inline void face_memory_stress(const double (&G)[3][3], double dm, double km, double eb, int m,
+                                                      double la, double mu_q, double ea, double dt, double* x,
+                                                      double (&dF)[3][3]) {
+  double F1[3][3] = {}, dc[3][3];
+  for (int j = 0; j < 3; ++j) {
+    if (j == m) continue;
+    for (int k = 0; k < 3; ++k) {
+      F1[k][j] = filter(x[3 * k + j], ea, dt, G[k][j]);
+      dc[j][k] = km * (G[k][j] + dm * F1[k][j]) - G[k][j];  // c_jj = s_m for j != m
+    }
+  }
+  const double inv = 1 / km;
+  for (int k = 0; k < 3; ++k)  // c_mm = 1 / s_m
+    dc[m][k] = inv * (G[k][m] - dm * filter(x[9 + k], eb, dt, G[k][m])) - G[k][m];
+  // (s_m - 1)[G], the c_ik of the pairs (i, k) whose third axis is m; zero for the other pairs.
+  const auto ds = [&](int k, int l) { return (km - 1) * G[k][l] + km * dm * F1[k][l]; };
+  const int a = (m + 1) % 3, b = (m + 2) % 3;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) dF[i][j] = mu_q * (dc[j][i] + (i == j ? dc[j][j] : 3 - i - j == m ? ds(j, i) : 0.0));
+  dF[m][m] += la * dc[m][m];
+  dF[a][a] += la * (dc[a][a] + ds(b, b));
+  dF[b][b] += la * (dc[b][b] + ds(a, a));
+}
+
+/// The memory part dF of the stretched stress at one point with any stretched axes (d_i / kappa_i = d[i],
+/// kappa_i = kap[i], the 1 / s_i filters' decays eb[i] where slot[i] >= 0); two: two or more stretched axes, so
+/// F^2[G] is kept too. x: the point's memory variables (advanced).
+[[gnu::always_inline]] inline void general_memory_stress(const double (&G)[3][3], const double (&d)[3],
+                                                         const double (&kap)[3], const double (&eb)[3],
+                                                         const std::array<std::int8_t, 3>& slot, bool two, double la,
+                                                         double mu_q, double ea, double dt, double* x,
+                                                         double (&dF)[3][3]) {
+  // F[G] and F^2[G] (F applied to F[G]).
+  double F1[3][3], F2[3][3] = {};
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) F1[k][l] = filter(x[3 * k + l], ea, dt, G[k][l]);
+  if (two)
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) F2[k][l] = filter(x[9 + 3 * k + l], ea, dt, F1[k][l]);
+  double* xb = x + (two ? 18 : 9);
+  // dc[j][k] = (c_jj - 1)[G[k][j]]: (s_a s_b - 1)[G] = (d_a + d_b) F[G] + d_a d_b F^2[G], then 1 / s_j on
+  // y = s_a s_b [G]: y - d_j F_(alpha + d_j)[y].
+  double dc[3][3];
+  for (int j = 0; j < 3; ++j) {
+    const int a = (j + 1) % 3, b = (j + 2) % 3;
+    const double sum = d[a] + d[b], prod = d[a] * d[b], scale = kap[a] * kap[b] / kap[j];
+    for (int k = 0; k < 3; ++k) dc[j][k] = sum * F1[k][j] + prod * F2[k][j];
+    const int sj = slot[std::size_t(j)];
+    if (sj >= 0) {
+      double* xj = xb + 3 * sj;
+      for (int k = 0; k < 3; ++k) {
+        const double y = G[k][j] + dc[j][k];
+        dc[j][k] -= d[j] * filter(xj[k], eb[j], dt, y);
+      }
+    }
+    for (int k = 0; k < 3; ++k) dc[j][k] = scale * (G[k][j] + dc[j][k]) - G[k][j];
+  }
+  // (s_m - 1)[G] = (kappa_m - 1) G + kappa_m d_m F[G].
+  const auto ds = [&](int mm, int k, int l) { return (kap[mm] - 1) * G[k][l] + kap[mm] * d[mm] * F1[k][l]; };
+  // F_ij = lam delta_ij sum_k c_ik[G_kk] + mu (c_jj[G_ij] + c_ji[G_ji]), c_ik = s_m for i != k (m the third
+  // axis): its memory part dF, with (s_m - 1)[G] = d_m F[G].
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) dF[i][j] = mu_q * (dc[j][i] + (i == j ? dc[j][j] : ds(3 - i - j, j, i)));
+  for (int i = 0; i < 3; ++i) {
+    double tr = 0;
+    for (int k = 0; k < 3; ++k) tr += k == i ? dc[i][i] : ds(3 - i - k, k, k);
+    dF[i][i] += la * tr;
+  }
+}
+
 template <int N>
 void pml_element_forces(const PmlLoop<N>& loop, const ElasticBox& box, const PerfectlyMatchedLayer::Element& el,
                         const std::array<std::vector<double>, 3>& d_axis, const std::array<std::vector<double>, 3>& k_axis,
@@ -54,95 +128,29 @@ void pml_element_forces(const PmlLoop<N>& loop, const ElasticBox& box, const Per
   }
   const double dt = st.dt_s, ea = st.decay_alpha;
   const std::size_t stride = PerfectlyMatchedLayer::point_values(el.axes), idx0[3] = {x0, y0, z0};
-  if (el.axes == 1) {
-    // One stretched axis m (a face of the layer): d_i = 0 and kappa_i = 1 on the others, so the terms below
-    // that they multiply vanish and F[G] is needed of the columns j != m only. The same sums as the general
-    // path without its zero terms.
-    const int m = el.slot[0] == 0 ? 0 : el.slot[1] == 0 ? 1 : 2;
-    for (int q = 0; q < Q; ++q) {
-      const int qi[3] = {q % P, (q / P) % P, q / (P * P)};
-      const std::size_t im = idx0[m] + std::size_t(qi[m]);
-      const double dm = d_axis[std::size_t(m)][im], km = k_axis[std::size_t(m)][im];
-      double G[3][3];
-      for (int c = 0; c < 3; ++c) G[c][0] = gx[c][q], G[c][1] = gy[c][q], G[c][2] = gz[c][q];
-      double* x = st.chi_gradient.data() + el.offset + std::size_t(q) * stride;
-      double F1[3][3] = {}, dc[3][3];
-      for (int j = 0; j < 3; ++j) {
-        if (j == m) continue;
-        for (int k = 0; k < 3; ++k) {
-          F1[k][j] = filter(x[3 * k + j], ea, dt, G[k][j]);
-          dc[j][k] = km * (G[k][j] + dm * F1[k][j]) - G[k][j];  // c_jj = s_m for j != m
-        }
-      }
-      const double eb = st.decay_beta[std::size_t(m)][im], inv = 1 / km;
-      for (int k = 0; k < 3; ++k)  // c_mm = 1 / s_m
-        dc[m][k] = inv * (G[k][m] - dm * filter(x[9 + k], eb, dt, G[k][m])) - G[k][m];
-      // (s_m - 1)[G], the c_ik of the pairs (i, k) whose third axis is m; zero for the other pairs.
-      const auto ds = [&](int k, int l) { return (km - 1) * G[k][l] + km * dm * F1[k][l]; };
-      const int a = (m + 1) % 3, b = (m + 2) % 3;
-      const double la = lam[std::size_t(qi[2])], mu_q = mu[std::size_t(qi[2])];
-      double dF[3][3];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) dF[i][j] = mu_q * (dc[j][i] + (i == j ? dc[j][j] : 3 - i - j == m ? ds(j, i) : 0.0));
-      dF[m][m] += la * dc[m][m];
-      dF[a][a] += la * (dc[a][a] + ds(b, b));
-      dF[b][b] += la * (dc[b][b] + ds(a, a));
-      const double W = loop.kern.w3[q] * detJ;
-      for (int k = 0; k < 3; ++k) tx[k][q] = W * sx * dF[k][0], ty[k][q] = W * sy * dF[k][1], tz[k][q] = W * sz * dF[k][2];
-    }
-    loop.kern.divergence(tx, ty, tz, fe);
-    K::scatter_subtract(g.nxn(), g.nyn(), x0, y0, z0, fe, f);
-    return;
-  }
+  // The stretched axis of a face element (one stretched axis), -1 otherwise.
+  const int face_axis = el.axes != 1 ? -1 : el.slot[0] == 0 ? 0 : el.slot[1] == 0 ? 1 : 2;
   const bool two = el.axes >= 2;
   for (int q = 0; q < Q; ++q) {
     const int qi[3] = {q % P, (q / P) % P, q / (P * P)};
-    double d[3], kap[3];  // d_i / kappa_i and kappa_i
-    for (int i = 0; i < 3; ++i) {
-      const std::size_t ix = idx0[i] + std::size_t(qi[i]);
-      d[i] = d_axis[std::size_t(i)][ix], kap[i] = k_axis[std::size_t(i)][ix];
-    }
     double G[3][3];
     for (int c = 0; c < 3; ++c) G[c][0] = gx[c][q], G[c][1] = gy[c][q], G[c][2] = gz[c][q];
     double* x = st.chi_gradient.data() + el.offset + std::size_t(q) * stride;
-    // F[G] and F^2[G] (F applied to F[G]).
-    double F1[3][3], F2[3][3] = {};
-    for (int k = 0; k < 3; ++k)
-      for (int l = 0; l < 3; ++l) F1[k][l] = filter(x[3 * k + l], ea, dt, G[k][l]);
-    if (two)
-      for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < 3; ++l) F2[k][l] = filter(x[9 + 3 * k + l], ea, dt, F1[k][l]);
-    double* xb = x + (two ? 18 : 9);
-    // dc[j][k] = (c_jj - 1)[G[k][j]]: (s_a s_b - 1)[G] = (d_a + d_b) F[G] + d_a d_b F^2[G], then 1 / s_j on
-    // y = s_a s_b [G]: y - d_j F_(alpha + d_j)[y].
-    double dc[3][3];
-    for (int j = 0; j < 3; ++j) {
-      const int a = (j + 1) % 3, b = (j + 2) % 3;
-      const double sum = d[a] + d[b], prod = d[a] * d[b], scale = kap[a] * kap[b] / kap[j];
-      for (int k = 0; k < 3; ++k) dc[j][k] = sum * F1[k][j] + prod * F2[k][j];
-      const int slot = el.slot[std::size_t(j)];
-      if (slot >= 0) {
-        const double eb = st.decay_beta[std::size_t(j)][idx0[j] + std::size_t(qi[j])];
-        double* xj = xb + 3 * slot;
-        for (int k = 0; k < 3; ++k) {
-          const double y = G[k][j] + dc[j][k];
-          dc[j][k] -= d[j] * filter(xj[k], eb, dt, y);
-        }
-      }
-      for (int k = 0; k < 3; ++k) dc[j][k] = scale * (G[k][j] + dc[j][k]) - G[k][j];
-    }
-    // (s_m - 1)[G] = (kappa_m - 1) G + kappa_m d_m F[G].
-    const auto ds = [&](int mm, int k, int l) { return (kap[mm] - 1) * G[k][l] + kap[mm] * d[mm] * F1[k][l]; };
-    // F_ij = lam delta_ij sum_k c_ik[G_kk] + mu (c_jj[G_ij] + c_ji[G_ji]), c_ik = s_m for i != k (m the third
-    // axis): its memory part dF, with (s_m - 1)[G] = d_m F[G].
-    const double la = lam[std::size_t(qi[2])], m = mu[std::size_t(qi[2])];
+    const double la = lam[std::size_t(qi[2])], mu_q = mu[std::size_t(qi[2])];
     double dF[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) dF[i][j] = m * (dc[j][i] + (i == j ? dc[j][j] : ds(3 - i - j, j, i)));
-    for (int i = 0; i < 3; ++i) {
-      double tr = 0;
-      for (int k = 0; k < 3; ++k) tr += k == i ? dc[i][i] : ds(3 - i - k, k, k);
-      dF[i][i] += la * tr;
+    if (face_axis >= 0) {
+      const int m = face_axis;
+      const std::size_t im = idx0[m] + std::size_t(qi[m]);
+      face_memory_stress(G, d_axis[std::size_t(m)][im], k_axis[std::size_t(m)][im], st.decay_beta[std::size_t(m)][im], m,
+                         la, mu_q, ea, dt, x, dF);
+    } else {
+      double d[3], kap[3], eb[3];  // d_i / kappa_i, kappa_i and the 1 / s_i filter's decay
+      for (int i = 0; i < 3; ++i) {
+        const std::size_t ix = idx0[i] + std::size_t(qi[i]);
+        d[i] = d_axis[std::size_t(i)][ix], kap[i] = k_axis[std::size_t(i)][ix];
+        eb[i] = el.slot[std::size_t(i)] >= 0 ? st.decay_beta[std::size_t(i)][ix] : 0.0;
+      }
+      general_memory_stress(G, d, kap, eb, el.slot, two, la, mu_q, ea, dt, x, dF);
     }
     const double W = loop.kern.w3[q] * detJ;
     for (int k = 0; k < 3; ++k) tx[k][q] = W * sx * dF[k][0], ty[k][q] = W * sy * dF[k][1], tz[k][q] = W * sz * dF[k][2];
