@@ -10,9 +10,9 @@
 //
 //   ./build/default/bench/bench_green                              # 50 Hz, the 8 cases, the stage's defaults
 //   ./build/default/bench/bench_green --fmax-hz 25 --cases trapezoid:30:road,half-sine:60:none
-//   ./build/default/bench/bench_green --absorbing-layer-m auto      # both routes with the absorbing layer
-//   ./build/default/bench/bench_green --fmax-hz 25 --absorbing-kind pml --absorbing-layer-m 15
-//       --absorbing-amplitude 0.0001 --damping-model kelvin-voigt --load dynamic   # (one line) with a PML
+//   ./build/default/bench/bench_green --absorbing-layer-m none      # both routes with the dashpots alone
+//   ./build/default/bench/bench_green --fmax-hz 25 --absorbing-layer-m 15 --damping-model kelvin-voigt
+//       --load dynamic   # (one line) a thicker perfectly matched layer
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -73,9 +73,10 @@ std::vector<Case> parse_cases(const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"bench_green: ground_response --method green against --method direct on the same case"};
-  std::string out = "/tmp/roadvib_bench_green", receivers = "2,4,8,12,16,20,24", layer = "none", load = "total";
-  std::string kind = "sponge", damping = "band-limited";
-  double amplitude = 0.1;
+  const stages::GroundCase stage_defaults;  // the ground stage's own border unless an option sets it
+  std::string out = "/tmp/roadvib_bench_green", receivers = "2,4,8,12,16,20,24", layer = stage_defaults.absorbing_layer;
+  std::string load = "total", kind = stage_defaults.absorbing_kind, damping = "band-limited";
+  double amplitude = 0;
   bool lts = true;
   std::string cases_text =
       "trapezoid:30:road,trapezoid:60:road,half-sine:30:road,half-sine:60:road,"
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
   app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness (both routes)");
   app.add_option("--load", load, "the ground stage's load: total | dynamic");
   app.add_option("--absorbing-kind", kind, "the absorbing layer's kind: sponge | pml (both routes)");
-  app.add_option("--absorbing-amplitude", amplitude, "the layer's round-trip amplitude (0.1; a PML wants 1e-3 or less)");
+  app.add_option("--absorbing-amplitude", amplitude, "the layer's round-trip amplitude (0: the stage's, 1e-4 for a PML, 0.1 for a sponge)");
   app.add_option("--damping-model", damping, "the soil's damping: band-limited | kelvin-voigt (both routes)");
   app.add_option("--local-time-stepping", lts, "substeps for the road's stiff elements (true; false: the whole model at "
                                                "the asphalt's step)");
@@ -111,7 +112,8 @@ int main(int argc, char** argv) {
     gc.forces = (cdir / "vehicle" / "contact_forces.csv").string(), gc.fmax = fmax, gc.receivers = receivers;
     if (!cs.road) gc.road.clear();
     gc.load = load, gc.absorbing_layer = layer, gc.snapshot_every = 0, gc.green_cache = (dir / "cache").string();
-    gc.absorbing_kind = kind, gc.absorbing_amplitude = amplitude, gc.damping = damping, gc.lts = lts;
+    gc.absorbing_kind = kind, gc.damping = damping, gc.lts = lts;
+    if (amplitude > 0) gc.absorbing_amplitude = amplitude;
     double seconds[2] = {0, 0};
     Table rec[2];
     nlohmann::json run[2];
@@ -183,9 +185,10 @@ int main(int argc, char** argv) {
     summary.push_back(jc);
   }
   std::ofstream(dir / "bench_green.json") << summary.dump(2) << "\n";
-  std::printf("\nbench_green: f_max %g Hz, load %s, absorbing layer %s (%s, amplitude %g), damping %s, local time "
+  std::printf("\nbench_green: f_max %g Hz, load %s, absorbing layer %s (%s, amplitude %s), damping %s, local time "
               "stepping %s, low-pass %g Hz; green = ground_response --method green, direct = --method direct, same case\n",
-              fmax, load.c_str(), layer.c_str(), kind.c_str(), amplitude, damping.c_str(), lts ? "on" : "off", 0.8 * fmax);
+              fmax, load.c_str(), layer.c_str(), kind.c_str(), amplitude > 0 ? fmt::format("{:g}", amplitude).c_str() : "the stage's",
+              damping.c_str(), lts ? "on" : "off", 0.8 * fmax);
   for (const auto& l : lines) std::printf("  %s\n", l.c_str());
   std::printf("wrote %s\n", (dir / "bench_green.json").c_str());
   return 0;

@@ -56,21 +56,24 @@ double peak(const std::vector<double>& v) { return post::peak_abs(v, 0, 1).value
 
 int main(int argc, char** argv) {
   CLI::App app{"bench_moving_load: ground_response --road \"\" under the moving truck against the layered reference"};
-  std::string out = "/tmp/roadvib_bench_moving_load", receivers = "4,8,12,16,20,24", layer = "none";
-  std::string damping = "band-limited", method = "direct", green_cache, kind = "sponge";
+  const stages::GroundCase stage_defaults;  // the ground stage's own border unless an option sets it
+  std::string out = "/tmp/roadvib_bench_moving_load", receivers = "4,8,12,16,20,24", layer = stage_defaults.absorbing_layer;
+  std::string damping = "band-limited", method = "direct", green_cache, kind = stage_defaults.absorbing_kind;
   double pml_alpha = 0, pml_kappa = roadvib::sem::kPmlKappaMax;
   std::string soil = "1.5,130,260,1800,0.06;2.5,180,360,1850,0.06;inf,250,500,1900,0.06";
   double fmax = 50, speed = 30, margin = -1, y_margin = -1, depth = -1, size = 0, growth = 0, amplitude = 0;
+  double ppw = 0;
+  int order = 0;
   reference::LayeredSettings ref_settings;
   app.add_option("--out", out, "work directory (overwritten)");
   app.add_option("--fmax-hz", fmax, "resolution target, Hz (50); the comparison low-pass is 0.8 f_max");
   app.add_option("--speed-kmh", speed, "truck speed, km/h (30)");
   app.add_option("--receivers-m", receivers, "receiver distances from the centre line, m");
   app.add_option("--soil", soil, "soil layers h,cs,cp,rho,eta (ground_response's --soil)");
-  app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness");
+  app.add_option("--absorbing-layer-m", layer, "the ground stage's absorbing layer: none | auto | thickness (default: the stage's)");
   app.add_option("--absorbing-growth", growth, "the ground stage's element growth through the absorbing layer (default: the stage's)");
   app.add_option("--absorbing-amplitude", amplitude, "the ground stage's absorbing layer: amplitude left after a round trip (default: the stage's)");
-  app.add_option("--absorbing-kind", kind, "the ground stage's absorbing layer: sponge | pml");
+  app.add_option("--absorbing-kind", kind, "the ground stage's absorbing layer: pml | sponge (default: the stage's)");
   app.add_option("--pml-alpha-per-s", pml_alpha, "the ground stage's PML frequency shift, 1/s (0: its own)");
   app.add_option("--pml-kappa", pml_kappa, "the ground stage's PML real stretch at the faces");
   app.add_option("--margin-m", margin, "the ground stage's x margin, m (default: the stage's)");
@@ -79,6 +82,8 @@ int main(int argc, char** argv) {
   app.add_option("--green-cache", green_cache, "the ground stage's Green's-function cache (default: its own)");
   app.add_option("--damping-model", damping, "the ground stage's damping model: band-limited | kelvin-voigt");
   app.add_option("--size-m", size, "the ground stage's element edge, m (0: from its resolution target)");
+  app.add_option("--order", order, "the ground stage's spectral-element order (default: the stage's)");
+  app.add_option("--points-per-wavelength", ppw, "the ground stage's GLL intervals per shear wavelength at f_max (default: the stage's)");
   app.add_option("--depth-m", depth, "the ground stage's box depth, m (default: the stage's)");
   app.add_option("--ref-dk-per-m", ref_settings.dk_per_m, "reference: wavenumber step, 1/m (0: automatic)");
   app.add_option("--ref-kmax-per-m", ref_settings.kmax_per_m, "reference: highest wavenumber, 1/m (0: automatic)");
@@ -98,6 +103,8 @@ int main(int argc, char** argv) {
   if (margin >= 0) gc.margin = margin;
   if (y_margin >= 0) gc.y_margin = y_margin;
   if (depth >= 0) gc.depth = depth;
+  if (order > 0) gc.order = order;
+  if (ppw > 0) gc.ppw = ppw;
   if (growth > 0) gc.absorbing_growth = growth;
   if (amplitude > 0) gc.absorbing_amplitude = amplitude;
   gc.absorbing_kind = kind, gc.pml_alpha = pml_alpha, gc.pml_kappa = pml_kappa;

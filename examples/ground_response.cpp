@@ -6,8 +6,9 @@
 //   ./build/default/examples/truck_over_bump --out results/vehicle
 //   ./build/default/examples/ground_response --forces results/vehicle/contact_forces.csv --fmax-hz 15 --out results/ground
 //
-// Model (runtime/sem): spectral elements of order 4 on a box (absorbing faces with viscous springs), the road
-// strip standing on the soil with its layers inside the road's elements, explicit leapfrog. Frame: x along
+// Model (runtime/sem): spectral elements of order 5 on a box inside a perfectly matched layer (its faces with
+// dashpots and viscous springs), the road strip standing on the soil with its layers inside the road's
+// elements, explicit leapfrog. Frame: x along
 // the road (x = 0 at the obstacle: box x = file x + --x-shift-m), y = 0 the truck's axis, each wheel's patch
 // at its own y (y_wheel{j}_m of the file; a per-axle file: two wheels per axle --track-width-m apart),
 // receivers at (--receiver-x-m, -d, surface), a negative d on the +y side. Soil, road, patch and track data

@@ -54,7 +54,7 @@ std::string key_text(const GroundCase& c, const GroundSetup& s, const sem::Groun
   // Band-limited damping through two low-pass stages (ExplicitStepper): entries of the one-stage form are not used.
   k += "damping = " + c.damping + " " + num(s.damping_cutoff_hz) + (s.damping_cutoff_hz > 0 ? " two_stage" : "") +
        "\nlocal_time_stepping = " + (c.lts ? "1" : "0") + "\n";
-  k += "margin_m = " + num(c.margin) + "\nbox_y_m = " + num(ms.y_min_m) + " " + num(ms.y_max_m) + "\ndepth_m = " +
+  k += "margin_m = " + num(s.border.margin_m) + "\nbox_y_m = " + num(ms.y_min_m) + " " + num(ms.y_max_m) + "\ndepth_m = " +
        num(ms.depth_m) + "\n";
   k += "absorbing_layer = " + num(ms.absorbing_layer_m) + " " + num(ms.absorbing_amplitude) + " " +
        num(ms.absorbing_growth) + "\n";
@@ -155,7 +155,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   // farthest recorded point (a moving-load run's loads sit between its faces, not next to one).
   sem::GroundModelSpec ms = s.model;
   const double layer = ms.absorbing_layer_m;
-  ms.x_min_m = -(x_max + c.margin + layer), ms.x_max_m = x_max + c.margin + layer, ms.x_breaks_m = {0.0};
+  ms.x_min_m = -(x_max + s.border.margin_m + layer), ms.x_max_m = x_max + s.border.margin_m + layer, ms.x_breaks_m = {0.0};
   auto model = sem::build_ground_model(ms);
   const bool springs = s.load_part == sem::LoadPart::total && c.springs;
   if (springs) model.box.set_boundary_springs({0.0, 0.0, 0.0});

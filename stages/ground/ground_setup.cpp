@@ -65,11 +65,11 @@ double least_elements(double length, double h, double layer, int ends, double gr
 /// with its margins, along y [y_lo, y_hi] with the margins, down to the depth; element sizes of the resolution
 /// target (sem::build_ground_model).
 double least_box_nodes(const GroundCase& c, const std::vector<ground::Layer>& soil, double y_lo, double y_hi,
-                       double layer) {
+                       const GroundBorder& border) {
   auto h_of = [&](double cs) { return c.size > 0 ? c.size : c.order * cs / c.fmax / c.ppw; };
-  const double hxy = h_of(soil.front().material.cs_m_s());
-  const double nx = least_elements(2 * c.margin + 2 * layer, hxy, layer, 2, c.absorbing_growth);
-  const double ny = least_elements(y_hi - y_lo + 2 * c.y_margin + 2 * layer, hxy, layer, 2, c.absorbing_growth);
+  const double hxy = h_of(soil.front().material.cs_m_s()), layer = border.layer_m;
+  const double nx = least_elements(2 * border.margin_m + 2 * layer, hxy, layer, 2, c.absorbing_growth);
+  const double ny = least_elements(y_hi - y_lo + 2 * border.y_margin_m + 2 * layer, hxy, layer, 2, c.absorbing_growth);
   double nz = 0, top = 0;
   for (std::size_t i = 0; i < soil.size(); ++i) {
     const bool last = i + 1 == soil.size();
@@ -112,6 +112,19 @@ std::vector<ground::Layer> soil_materials(const std::vector<LayerSpec>& layers, 
   return out;
 }
 
+GroundBorder ground_border(const GroundCase& c, double cs_min_m_s) {
+  const bool pml_kind = sem::parse_absorbing_kind(c.absorbing_kind) == sem::AbsorbingLayer::Kind::pml;
+  GroundBorder b;
+  const double wavelength = cs_min_m_s / c.fmax;
+  b.layer_m = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m",
+                                                (pml_kind ? kPmlAutoWavelengths : kSpongeAutoWavelengths) * wavelength);
+  b.pml = pml_kind && b.layer_m > 0;
+  b.amplitude = c.absorbing_amplitude.value_or(pml_kind ? kPmlAmplitude : kSpongeAmplitude);
+  b.margin_m = c.margin.value_or(b.pml ? 0.0 : kDashpotMargin_m);
+  b.y_margin_m = c.y_margin.value_or(b.pml ? 0.0 : kDashpotYMargin_m);
+  return b;
+}
+
 void check_ground_case(const GroundCase& c) {
   require(c.method == "direct" || c.method == "green", "--method",
           "expected direct (the moving-load run) or green (convolution with the Green's functions of the road's wheel "
@@ -135,8 +148,8 @@ void check_ground_case(const GroundCase& c) {
   require(c.size >= 0, "--size-m", "must not be negative (0: from the resolution target)" + got(c.size));
   require(c.dt >= 0, "--dt-s", "must not be negative (0: 0.9 of the stable step)" + got(c.dt));
   require(c.depth > 0, "--depth-m", "must be > 0" + got(c.depth));
-  require(c.margin >= 0, "--margin-m", "must not be negative" + got(c.margin));
-  require(c.y_margin >= 0, "--y-margin-m", "must not be negative" + got(c.y_margin));
+  require(c.margin.value_or(0) >= 0, "--margin-m", "must not be negative" + got(c.margin.value_or(0)));
+  require(c.y_margin.value_or(0) >= 0, "--y-margin-m", "must not be negative" + got(c.y_margin.value_or(0)));
   require(c.road_width > 0, "--road-width-m", "must be > 0" + got(c.road_width));
   require(c.patch_l > 0, "--patch-length-m", "must be > 0" + got(c.patch_l));
   require(c.patch_w > 0, "--patch-width-m", "must be > 0" + got(c.patch_w));
@@ -156,10 +169,9 @@ void check_ground_case(const GroundCase& c) {
                       interfaces));
   double cs_min = std::numeric_limits<double>::infinity();
   for (const auto& l : soil) cs_min = std::min(cs_min, l.material.cs_m_s());
-  const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
-  require(c.absorbing_amplitude > 0 && c.absorbing_amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(c.absorbing_amplitude));
+  const GroundBorder border = ground_border(c, cs_min);  // InputError for a bad thickness or kind
+  require(border.amplitude > 0 && border.amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(border.amplitude));
   require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
-  static_cast<void>(sem::parse_absorbing_kind(c.absorbing_kind));  // InputError for another word
   require(std::isfinite(c.pml_kappa) && c.pml_kappa >= 1, "--pml-kappa", "must be >= 1 (1: no real stretch)" + got(c.pml_kappa));
   require(std::isfinite(c.pml_alpha) && c.pml_alpha >= 0, "--pml-alpha-per-s", "must be >= 0 (0: automatic)" + got(c.pml_alpha));
   require(c.damping == "band-limited" || c.damping == "kelvin-voigt", "--damping-model",
@@ -183,9 +195,9 @@ void check_ground_case(const GroundCase& c) {
   const double rmax = *std::max_element(dist.begin(), dist.end()), rmin = *std::min_element(dist.begin(), dist.end());
   const bool road = !c.road.empty();
   const double road_lo = road ? c.road_axis - 0.5 * c.road_width : -rmin, road_hi = road ? c.road_axis + 0.5 * c.road_width : -rmin;
-  const auto least = box_memory(least_box_nodes(c, soil, std::min(-rmax, road_lo), std::max(-rmin, road_hi), layer));
+  const auto least = box_memory(least_box_nodes(c, soil, std::min(-rmax, road_lo), std::max(-rmin, road_hi), border));
   if (avail > 0 && least.total_mb() > kUsableMemoryFraction * avail) {
-    const auto without = box_memory(least_box_nodes(c, soil, road_lo, road_hi, layer));
+    const auto without = box_memory(least_box_nodes(c, soil, road_lo, road_hi, border));
     const double far = std::max(std::abs(rmax), std::abs(rmin));
     if (without.total_mb() <= kUsableMemoryFraction * avail)
       throw InputError("--receivers-m",
@@ -240,20 +252,22 @@ GroundSetup prepare_ground(const GroundCase& c) {
   ms.soil = soil_materials(c.soil, c.eta_f);
   ms.road = road_materials(c.road);
   ms.road_width_m = c.road_width, ms.road_axis_y_m = c.road_axis;
-  ms.x_min_m = std::min(xlo, c.receiver_x) - c.margin, ms.x_max_m = std::max(xhi, c.receiver_x) + c.margin;
+  double cs_min = std::numeric_limits<double>::infinity();
+  for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+  const GroundBorder border = ground_border(c, cs_min);
+  s.border = border;
+  ms.x_min_m = std::min(xlo, c.receiver_x) - border.margin_m, ms.x_max_m = std::max(xhi, c.receiver_x) + border.margin_m;
   // y: the receivers on both sides (receiver at y = -d), the wheels' patches (a patch width beyond the
   // wheels' centres) and the road strip, each with the margin. Without a road, symmetric wheels and
   // receivers give a box symmetric about the centre line y = 0.
   const bool road = !ms.road.empty();
   const double inf = std::numeric_limits<double>::infinity();
-  ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - c.y_margin;
-  ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + c.y_margin;
+  ms.y_min_m = std::min({-rmax, ywlo - c.patch_w, road ? c.road_axis - 0.5 * c.road_width : inf}) - border.y_margin_m;
+  ms.y_max_m = std::max({-rmin, ywhi + c.patch_w, road ? c.road_axis + 0.5 * c.road_width : -inf}) + border.y_margin_m;
   // The absorbing layer lies outside the margins: each absorbing face moves out by its thickness.
-  double cs_min = std::numeric_limits<double>::infinity();
-  for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
-  const double layer = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 7.5 * cs_min / c.fmax);
+  const double layer = border.layer_m;
   ms.x_min_m -= layer, ms.x_max_m += layer, ms.y_min_m -= layer, ms.y_max_m += layer;
-  ms.absorbing_layer_m = layer, ms.absorbing_amplitude = c.absorbing_amplitude, ms.absorbing_growth = c.absorbing_growth;
+  ms.absorbing_layer_m = layer, ms.absorbing_amplitude = border.amplitude, ms.absorbing_growth = c.absorbing_growth;
   ms.absorbing_kind = sem::parse_absorbing_kind(c.absorbing_kind);
   ms.pml_alpha_per_s = c.pml_alpha, ms.pml_kappa_max = c.pml_kappa;
   ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
@@ -264,8 +278,11 @@ GroundSetup prepare_ground(const GroundCase& c) {
   s.warnings = force_warnings(forces, t0, t0 + dur, ms.soil);
   ReceiverLayout layout;
   for (double d : dist) layout.receivers.push_back({receiver_name(d), {c.receiver_x, -d}});
-  layout.x_min_m = ms.x_min_m + layer, layout.x_max_m = ms.x_max_m - layer;
-  layout.y_min_m = ms.y_min_m + layer, layout.y_max_m = ms.y_max_m - layer;
+  // The border a receiver must keep clear of: the layer's inner face, or, inside a perfectly matched layer
+  // (matched to the soil at that face), the box's faces.
+  const double inner = border.pml ? 0.0 : layer;
+  layout.x_min_m = ms.x_min_m + inner, layout.x_max_m = ms.x_max_m - inner;
+  layout.y_min_m = ms.y_min_m + inner, layout.y_max_m = ms.y_max_m - inner;
   layout.wavelength_m = ms.soil.front().material.cs_m_s() / c.fmax;
   for (auto& w : receiver_warnings(layout, wheel_y, dur, ms.soil)) s.warnings.push_back(std::move(w));
   for (const auto& w : s.warnings) std::printf("warning: %s\n", w.c_str());

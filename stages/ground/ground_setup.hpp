@@ -28,6 +28,7 @@ struct GroundSetup {
   double x_lo_m = 0, x_hi_m = 0;        ///< the wheels' x range over the run (box frame)
   std::vector<std::pair<double, double>> wheel_y_m;  ///< each wheel's y range over the run
   sem::GroundModelSpec model;           ///< the moving-load run's box
+  GroundBorder border;                  ///< its absorbing layer and margins as resolved (ground_border)
   double damping_cutoff_hz = 0;         ///< 0: Kelvin-Voigt
   std::string wheels;                   ///< the loads line's wheels
   Stopwatch clock;                      ///< started when the stage began (the estimate's "setup so far")

@@ -77,13 +77,14 @@ void ground_schema(Schema& s, GroundCase& c) {
            "paper's Kelvin-Voigt damping below it, a 3x larger explicit step) | kelvin-voigt (the paper's beta K at every "
            "frequency)");
   s.add("absorbing_layer_m", c.absorbing_layer,
-        "absorbing layer added outside the margins (mass-proportional damping growing towards the box's faces), m | "
-        "auto (7.5 shear wavelengths at f_max of the slowest soil layer) | none");
-  s.add("absorbing_amplitude", c.absorbing_amplitude, "amplitude left after a shear wave's round trip through the absorbing layer");
-  s.add("absorbing_kind", c.absorbing_kind, "sponge (mass-proportional damping) | pml (a convolutional perfectly matched "
-        "layer; the amplitude is then that of the soil's fastest P wave's round trip: give 1e-3 or less, the sponge's 0.1 is "
-        "weak for it; with the road's local time stepping the road's substepped elements inside it are damped, not "
-        "stretched)");
+        "absorbing layer added outside the margins, m | auto (a perfectly matched layer of 2.9 shear wavelengths at "
+        "f_max of the slowest soil layer, a sponge of 7.5) | none (the dashpots of the box's faces alone)");
+  s.add("absorbing_amplitude", c.absorbing_amplitude,
+        "amplitude left after a round trip through the absorbing layer: of the soil's fastest P wave for a perfectly "
+        "matched layer, of a shear wave for a sponge (unset: 1e-4 for a perfectly matched layer, 0.1 for a sponge)");
+  s.add("absorbing_kind", c.absorbing_kind, "pml (a convolutional perfectly matched layer; with the road's local time "
+        "stepping the road's substepped elements inside it are damped, not stretched) | sponge (mass-proportional "
+        "damping growing towards the box's faces)");
   s.add("pml_alpha_per_s", c.pml_alpha, "the perfectly matched layer's frequency shift alpha, 1/s (0: 0.4 pi f_max)");
   s.add("pml_kappa", c.pml_kappa, "the perfectly matched layer's real stretch at the box's faces (>= 1)");
   s.add("absorbing_growth", c.absorbing_growth, "element size at the box's faces over the size inside (elements grow through the layer)");
@@ -127,8 +128,9 @@ void ground_schema(Schema& s, GroundCase& c) {
   s.add("points_per_wavelength", c.ppw, "GLL intervals per shear wavelength at f_max");
   s.add("size_m", c.size, "element edge in x and y, m (0: from the resolution target)");
   s.add("dt_s", c.dt, "time step, s (0: 0.9 of the stable step)");
-  s.add("margin_m", c.margin, "box margin around the load path in x, m");
-  s.add("y_margin_m", c.y_margin, "box margin beyond the last receiver and the road edge, m");
+  s.add("margin_m", c.margin, "box margin around the load path in x, m (unset: 0 inside a perfectly matched layer, else 8)");
+  s.add("y_margin_m", c.y_margin,
+        "box margin beyond the last receiver and the road edge, m (unset: 0 inside a perfectly matched layer, else 6)");
   s.add("depth_m", c.depth, "box depth, m");
   s.add("output_dt_s", c.output_dt, "sampling of receivers.csv, s: block means of the steps in each interval (a "
                                        "boxcar anti-alias filter); 0: every step");

@@ -197,6 +197,7 @@ TEST(Interrupt, TheStagingFolderOfAKilledValidationIsRemovedByTheNextRun) {
   // The next run into the same folder (a tiny one) removes it and leaves none of its own.
   const std::string tiny = " --direct --fmax-hz 6 --receivers-m 0,8 --duration-s 0.25 --ground-option=--depth-m=10"
                            " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --ground-option=--t-start-s=1.6"
+                           " --ground-option=--absorbing-layer-m=none --ground-option=--order=4"
                            " --set output.snapshot_every=0 --out ";
   std::string output;
   ASSERT_EQ(roadvib::test::run_capture(std::string(ROADVIB_EXE_validation) + tiny + out.string(), output), 0) << output;

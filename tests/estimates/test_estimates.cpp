@@ -58,7 +58,7 @@ fs::path forces_file() {
   return dir / "contact_forces.csv";
 }
 
-const std::string kTinyGround = " --fmax-hz 6 --duration-s 0.3 --receivers-m 0,8 --depth-m 10 --margin-m 3 --y-margin-m 3 ";
+const std::string kTinyGround = " --fmax-hz 6 --duration-s 0.3 --receivers-m 0,8 --depth-m 10 --margin-m 3 --y-margin-m 3 --absorbing-layer-m none --order 4 ";
 
 }  // namespace
 
@@ -83,7 +83,7 @@ TEST(Estimates, LambHemisphereSmallAndMedium) {
 }
 
 TEST(Estimates, GroundResponseDirectSmallAndMedium) {
-  const std::pair<const char*, std::string> cases[] = {{"small", kTinyGround}, {"medium", " --fmax-hz 12 --duration-s 0.3 "}};
+  const std::pair<const char*, std::string> cases[] = {{"small", kTinyGround}, {"medium", " --fmax-hz 12 --duration-s 0.3 --absorbing-layer-m none --order 4 "}};
   for (const auto& [name, args] : cases) {
     const fs::path out = scratch(std::string("ground_") + name);
     const json j = run_and_read(std::string(ROADVIB_EXE_ground_response) + " --forces " + forces_file().string() + args +

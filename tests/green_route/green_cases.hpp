@@ -86,8 +86,8 @@ inline fs::path write_two_axle_wheel_forces(const std::string& name, double v_m_
   return p;
 }
 
-/// The validation case's soil and road, resolved to 8 Hz with 12 points per wavelength, an absorbing layer of
-/// 3 shear wavelengths, receivers at 2, 8 and 16 m, its own cache folder.
+/// The validation case's soil and road, resolved to 8 Hz with 12 points per wavelength at order 4, a sponge
+/// layer of 3 shear wavelengths, receivers at 2, 8 and 16 m, its own cache folder.
 inline stages::GroundCase small_green_case(const fs::path& forces, const std::string& out, bool road) {
   stages::GroundCase c;
   c.forces = forces.string();
@@ -95,6 +95,7 @@ inline stages::GroundCase small_green_case(const fs::path& forces, const std::st
   c.receivers = "2,8,16";
   if (!road) c.road.clear();
   c.fmax = 8, c.ppw = 12, c.depth = 16, c.margin = 6, c.y_margin = 4, c.absorbing_layer = "48";
+  c.absorbing_kind = "sponge", c.order = 4;
   c.snapshot_every = 0;
   c.green_cache = (green_work_dir() / "cache").string();
   return c;

@@ -8,7 +8,8 @@ set -euo pipefail
 bin=$1 mpiexec=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$bin/truck_over_bump" --out vehicle > /dev/null
-args=(--forces vehicle/contact_forces.csv --fmax-hz 10 --duration-s 1.5 --receivers-m 2,8,16 --output-dt-s 0)
+args=(--forces vehicle/contact_forces.csv --fmax-hz 10 --duration-s 1.5 --receivers-m 2,8,16 --output-dt-s 0
+      --absorbing-layer-m none --order 4)
 "$bin/ground_response" "${args[@]}" --snapshot-every 0 --out one > one.log
 "$mpiexec" -np 2 --oversubscribe "$bin/ground_response" "${args[@]}" --snapshot-every 0 --out two > two.log
 grep -q "slab 1 of 2" two.log || { echo "no slab report in the 2-rank log"; exit 1; }

@@ -7,7 +7,7 @@
 set -euo pipefail
 bin=$1 mpiexec=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-quick=(--set ground.fmax_hz=10 --set ground.duration_s=1.5)
+quick=(--set ground.fmax_hz=10 --set ground.duration_s=1.5 --set ground.absorbing_layer_m=none --set ground.order=4)
 "$bin/validation" --direct "${quick[@]}" --out one > one.log
 "$mpiexec" -np 2 --oversubscribe "$bin/validation" "${quick[@]}" --out two > two.log
 grep -q "2 MPI ranks" two.log || { echo "no ranks line in the 2-rank log"; cat two.log; exit 1; }

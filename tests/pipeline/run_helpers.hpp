@@ -45,7 +45,7 @@ inline fs::path write_file(const fs::path& p, const std::string& text) {
 }
 
 /// Ground options of a very coarse, short ground run: 6 Hz, a small box, 0.3 s from when the
-/// front axle is 2 m before the obstacle, a short switch-on.
+/// front axle is 2 m before the obstacle, a short switch-on, the dashpots alone at order 4.
 inline const char* kTinyGround = R"(
 [ground]
 fmax_hz = 6.0
@@ -55,6 +55,8 @@ ramp_s = 0.1
 depth_m = 10.0
 margin_m = 3.0
 y_margin_m = 3.0
+absorbing_layer_m = "none"
+order = 4
 
 [receivers]
 distances_m = [0.0, 4.0, 8.0]

@@ -78,7 +78,8 @@ TEST(CasePaths, StageCaseNamesSiblingFiles) {
   // The ground stage's case beside the forces it names, its output folder beside it too.
   write_file(d / "sub" / "ground.toml", "forces = \"truck/contact_forces.csv\"\nout = \"ground\"\nfmax_hz = 6.0\n"
                                         "receivers_m = \"0,8\"\nduration_s = 0.25\nt_start_s = 1.6\ndepth_m = 10.0\n"
-                                        "margin_m = 3.0\ny_margin_m = 3.0\nsnapshot_every = 0\n");
+                                        "margin_m = 3.0\ny_margin_m = 3.0\nabsorbing_layer_m = \"none\"\norder = 4\n"
+                                        "snapshot_every = 0\n");
   ASSERT_EQ(run("cd " + (d / "elsewhere").string() + " && " + GROUND_RESPONSE_EXE + " --case ../sub/ground.toml", output), 0)
       << output;
   ASSERT_TRUE(fs::exists(d / "sub" / "ground" / "receivers.csv")) << output;

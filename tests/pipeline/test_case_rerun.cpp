@@ -47,7 +47,8 @@ TEST(CaseRerun, ShippedValidationCaseIsTheDefaultRunAndForcesReRun) {
   const auto tiny = write_file(d / "tiny.toml", kTinyGround);
   const std::string overrides = " --set ground.fmax_hz=6 --set ground.duration_s=0.3 --set ground.lead_m=2"
                                 " --set ground.ramp_s=0.1 --set ground.depth_m=10 --set ground.margin_m=3"
-                                " --set ground.y_margin_m=3 --receivers-m 0,4,8 --set output.snapshot_every=0";
+                                " --set ground.y_margin_m=3 --set ground.absorbing_layer_m=none --set ground.order=4"
+                                " --receivers-m 0,4,8 --set output.snapshot_every=0";
   std::string output;
   ASSERT_EQ(run(std::string(VALIDATION_EXE) + " --case " + std::string(ROADVIB_SOURCE_DIR) +
                     "/examples/cases/validation.toml" + overrides + " --out " + (d / "shipped").string(),

@@ -31,7 +31,8 @@ std::string slurp(const fs::path& p) {
 
 const std::string kTiny =
     " --fmax-hz 6 --receivers-m 0,8 --duration-s 0.25 --ground-option=--depth-m=10 --ground-option=--margin-m=3"
-    " --ground-option=--y-margin-m=3 --ground-option=--t-start-s=1.6 ";
+    " --ground-option=--y-margin-m=3 --ground-option=--t-start-s=1.6 --ground-option=--absorbing-layer-m=none"
+    " --ground-option=--order=4 ";
 
 }  // namespace
 
@@ -140,7 +141,8 @@ TEST(Pipeline, PlausibilityWarningsAndEstimatesReachSummaryJsonAndTheScreen) {
   std::string output;
   ASSERT_EQ(run(std::string(VALIDATION_EXE) +
                     " --speed-kmh 1000 --fmax-hz 6 --receivers-m 0,8 --duration-s 0.1 --direct --ground-option=--depth-m=10"
-                    " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --out " + out.string(),
+                    " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --ground-option=--absorbing-layer-m=none"
+                    " --ground-option=--order=4 --out " + out.string(),
                 output),
             0)
       << output;
@@ -183,7 +185,8 @@ TEST(Pipeline, PlausibilityWarningsAndEstimatesReachSummaryJsonAndTheScreen) {
   fs::remove_all(out2);
   ASSERT_EQ(run(std::string(VALIDATION_EXE) + " --forces " + big.string() +
                     " --fmax-hz 6 --receivers-m 0,8 --duration-s 0.1 --direct --ground-option=--depth-m=10"
-                    " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --out " + out2.string(),
+                    " --ground-option=--margin-m=3 --ground-option=--y-margin-m=3 --ground-option=--absorbing-layer-m=none"
+                    " --ground-option=--order=4 --out " + out2.string(),
                 output),
             0)
       << output;

@@ -24,7 +24,8 @@ int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 // The tiny ground of the pipeline tests (run_helpers.hpp), on the command line; lead_m left to the program.
 const std::string kTiny =
     " --vehicles truck_2d --speeds-kmh 20,40 --fmax-hz 6 --receivers-m 0,4,8 --set ground.ramp_s=0.1 "
-    " --set ground.depth_m=10 --set ground.margin_m=3 --set ground.y_margin_m=3";
+    " --set ground.depth_m=10 --set ground.margin_m=3 --set ground.y_margin_m=3 --set ground.absorbing_layer_m=none"
+    " --set ground.order=4";
 
 const char* kClasses[] = {"commercial/industrial", "dwellings", "sensitive"};
 

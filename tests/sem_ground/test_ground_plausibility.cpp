@@ -47,6 +47,7 @@ stages::GroundCase small_case(const fs::path& forces) {
   stages::GroundCase c;
   c.forces = forces.string(), c.out = (work_dir() / "out").string();
   c.fmax = 8, c.receivers = "0,8", c.t_start = 0.5, c.duration = 0.3, c.depth = 10, c.margin = 9, c.y_margin = 9;
+  c.absorbing_layer = "none", c.order = 4;  // a small box: the dashpots alone (the border is tested below)
   return c;
 }
 
@@ -84,10 +85,15 @@ TEST(GroundPlausibility, WheelsFasterThanRoadTrafficAndThanTheSoilsWaves) {
 
 TEST(GroundPlausibility, ReceiversAtTheBoundaryOrOutOfReach) {
   stages::GroundCase c = small_case(write_forces("plain2.csv", 30));
-  c.y_margin = 0.5;
+  c.y_margin = 0.5;  // the dashpots' faces alone
   const std::string edge = warnings_of(c);
   EXPECT_NE(edge.find("receiver d8m lies 0.5 m from the box's absorbing boundary"), std::string::npos) << edge;
   EXPECT_NE(edge.find("--y-margin-m"), std::string::npos) << edge;
+  // Inside a perfectly matched layer (the default) the border is the box's faces beyond the layer, which is
+  // matched to the soil at its inner face: no margin is needed there.
+  c.absorbing_layer = "auto", c.absorbing_kind = "pml", c.y_margin = 0.0;
+  const std::string matched = warnings_of(c);
+  EXPECT_EQ(matched.find("absorbing boundary"), std::string::npos) << matched;
   // 2 km away: the fastest wave (500 m/s) needs 4 s, the run lasts 0.3 s.
   c = small_case(write_forces("plain3.csv", 30));
   c.receivers = "0,2000";

@@ -32,7 +32,7 @@ fs::path forces_file() {
   return dir / "contact_forces.csv";
 }
 
-const std::string kQuick = " --fmax-hz 8 --depth-m 12 --receivers-m 0,8 --y-margin-m 4 --margin-m 4 ";
+const std::string kQuick = " --fmax-hz 8 --depth-m 12 --receivers-m 0,8 --y-margin-m 4 --margin-m 4 --absorbing-layer-m none --order 4 ";
 
 }  // namespace
 

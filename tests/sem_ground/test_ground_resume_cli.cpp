@@ -42,7 +42,7 @@ fs::path forces_file() {
 /// A short moving-load run (8 Hz, two receivers, no snapshots: a few seconds of stepping).
 std::vector<std::string> quick_args(const fs::path& out) {
   return {"--forces", forces_file().string(), "--fmax-hz", "8", "--depth-m", "12", "--receivers-m", "0,8",
-          "--y-margin-m", "4", "--margin-m", "4", "--snapshot-every", "0", "--out", out.string()};
+          "--y-margin-m", "4", "--margin-m", "4", "--absorbing-layer-m", "none", "--order", "4", "--snapshot-every", "0", "--out", out.string()};
 }
 
 struct Exit {

@@ -83,6 +83,9 @@ stages::GroundCase small_case(const fs::path& forces, const std::string& out) {
   c.road.clear();
   c.fmax = 8, c.size = 3, c.depth = 12, c.margin = 4, c.y_margin = 4, c.duration = 0.3, c.ramp = 0, c.load = "dynamic";
   c.snapshot_every = 0;
+  // The dashpots alone at order 4: a small box (the default perfectly matched layer at 8 Hz would be
+  // wider than the model); the symmetries tested hold whatever the border.
+  c.absorbing_layer = "none", c.order = 4;
   return c;
 }
 

@@ -60,7 +60,7 @@ TEST(SurfaceSnapshotVtk, ProbedSnapshotsEqualTheReceiversOnTheSoilAndTheRoad) {
   const fs::path out = d / "ground";
   const std::string cmd = std::string(GROUND_RESPONSE_EXE) + " --forces " + (d / "vehicle" / "contact_forces.csv").string() +
                           " --fmax-hz 8 --size-m 2 --depth-m 12 --road-width-m 8 --road-axis-y-m 2 --receivers-m 0,4,6,8"
-                          " --y-margin-m 4 --margin-m 4 --duration-s 0.06 --ramp-s 0 --output-dt-s 0 --snapshot-every 4"
+                          " --y-margin-m 4 --margin-m 4 --absorbing-layer-m none --order 4 --duration-s 0.06 --ramp-s 0 --output-dt-s 0 --snapshot-every 4"
                           " --out " + out.string();
   ASSERT_EQ(run(cmd, d / "ground.log"), 0) << cmd << "\n" << test::slurp(d / "ground.log");
   const auto run_json = nlohmann::json::parse(test::slurp(out / "run.json"));

@@ -44,6 +44,7 @@ Table run_both(const std::string& name, const std::string& obstacle, std::option
   g.fmax = 8, g.size = 3, g.depth = 12, g.margin = 4, g.y_margin = 4, g.ramp = 0, g.load = "dynamic";
   g.t_start = 1.5, g.duration = 1.0;  // from the front axle 2.5 m before the obstacle until the rear axle is past it
   g.snapshot_every = 0;
+  g.absorbing_layer = "none", g.order = 4;  // a small box: the dashpots alone (the symmetry holds whatever the border)
   stages::run_ground_stage(g);
   return read_csv(fs::path(g.out) / "receivers.csv");
 }
