@@ -17,6 +17,7 @@
 #include "roadvib/common/csv.hpp"
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/resources.hpp"
+#include "roadvib/ground/layer.hpp"
 #include "roadvib/green/convolution.hpp"
 #include "roadvib/green/green_cache.hpp"
 #include "roadvib/green/green_store.hpp"
@@ -161,8 +162,8 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   if (springs) model.box.set_boundary_springs({0.0, 0.0, 0.0});
   const auto steps = sem::plan_ground_steps(model, c.dt, c.lts, s.damping_cutoff_hz);
   const auto pulse = green::design_pulse(c.fmax, kGreenStopOverFmax * c.fmax, 1e-3);
-  double cs_min = std::numeric_limits<double>::infinity(), lateral = 0;
-  for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+  const double cs_min = ground::slowest_shear_speed(ms.soil);
+  double lateral = 0;
   for (double y : tracks)
     for (double d : s.distances_m) lateral = std::max(lateral, std::abs(-d - y));
   // Surface waves travel at ~0.87-0.96 of the shear speed (Rayleigh): 0.85 bounds the slowest.

@@ -17,6 +17,7 @@
 
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/resources.hpp"
+#include "roadvib/ground/layer.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/resolution.hpp"
 #include "roadvib/sem/box_memory.hpp"
@@ -167,9 +168,7 @@ void check_ground_case(const GroundCase& c) {
   require(c.depth > interfaces, "--depth-m",
           fmt::format("the box ({:g} m deep) must reach below the last soil layer interface ({:g} m down)", c.depth,
                       interfaces));
-  double cs_min = std::numeric_limits<double>::infinity();
-  for (const auto& l : soil) cs_min = std::min(cs_min, l.material.cs_m_s());
-  const GroundBorder border = ground_border(c, cs_min);  // InputError for a bad thickness or kind
+  const GroundBorder border = ground_border(c, ground::slowest_shear_speed(soil));  // InputError for a bad thickness or kind
   require(border.amplitude > 0 && border.amplitude < 1, "--absorbing-amplitude", "must lie in (0, 1)" + got(border.amplitude));
   require(c.absorbing_growth >= 1 && c.absorbing_growth <= 10, "--absorbing-growth", "must lie in [1, 10]" + got(c.absorbing_growth));
   require(std::isfinite(c.pml_kappa) && c.pml_kappa >= 1, "--pml-kappa", "must be >= 1 (1: no real stretch)" + got(c.pml_kappa));
@@ -252,9 +251,7 @@ GroundSetup prepare_ground(const GroundCase& c) {
   ms.soil = soil_materials(c.soil, c.eta_f);
   ms.road = road_materials(c.road);
   ms.road_width_m = c.road_width, ms.road_axis_y_m = c.road_axis;
-  double cs_min = std::numeric_limits<double>::infinity();
-  for (const auto& l : ms.soil) cs_min = std::min(cs_min, l.material.cs_m_s());
-  const GroundBorder border = ground_border(c, cs_min);
+  const GroundBorder border = ground_border(c, ground::slowest_shear_speed(ms.soil));
   s.border = border;
   ms.x_min_m = std::min(xlo, c.receiver_x) - border.margin_m, ms.x_max_m = std::max(xhi, c.receiver_x) + border.margin_m;
   // y: the receivers on both sides (receiver at y = -d), the wheels' patches (a patch width beyond the

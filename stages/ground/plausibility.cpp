@@ -53,8 +53,7 @@ std::vector<std::string> force_warnings(const sem::WheelForces& f, double t0, do
                               wheel_name(f, j), lowest, t_lowest));
   }
   const double kmh = 3.6 * fastest;
-  double cs_min = std::numeric_limits<double>::infinity();
-  for (const auto& l : soil) cs_min = std::min(cs_min, l.material.cs_m_s());
+  const double cs_min = ground::slowest_shear_speed(soil);
   if (fastest > cs_min)
     w.push_back(fmt::format("{} moves at {:.4g} km/h at t = {:.4g} s, faster than the soil's slowest shear wave "
                             "({:.4g} km/h): the ground answers with a Mach cone, far from any road vehicle and from "

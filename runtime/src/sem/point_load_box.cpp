@@ -46,8 +46,7 @@ PointLoadBoxCase resolved(const PointLoadBoxCase& in) {
   for (std::size_t i = 0; i + 1 < c.layers.size(); ++i)
     require(c.layers[i].thickness_m > 0 && std::isfinite(c.layers[i].thickness_m),
             fmt::format("--layers layer {}", i + 1), fmt::format("thickness must be positive, got {:g} m", c.layers[i].thickness_m));
-  double cs_min = std::numeric_limits<double>::infinity();
-  for (const auto& l : c.layers) cs_min = std::min(cs_min, l.material.cs_m_s());
+  const double cs_min = ground::slowest_shear_speed(c.layers);
   if (c.t0_s == 0) c.t0_s = 1.5 / c.f0_hz;
   if (c.fmax_hz == 0) c.fmax_hz = 2.5 * c.f0_hz;
   if (c.size_m == 0) c.size_m = c.order * cs_min / c.fmax_hz / c.points_per_wavelength;

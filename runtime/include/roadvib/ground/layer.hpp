@@ -3,7 +3,9 @@
 // parsers give it infinity).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "roadvib/fem/material.hpp"
@@ -32,6 +34,13 @@ inline std::size_t layer_at(const std::vector<Layer>& layers, double z_m) {
     top -= layers[i].thickness_m;
   }
   return i;
+}
+
+/// The slowest shear speed of the layers, m/s (infinity for none).
+inline double slowest_shear_speed(const std::vector<Layer>& layers) {
+  double cs = std::numeric_limits<double>::infinity();
+  for (const auto& l : layers) cs = std::min(cs, l.material.cs_m_s());
+  return cs;
 }
 
 }  // namespace roadvib::ground
