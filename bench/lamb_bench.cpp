@@ -1,7 +1,7 @@
 // bench_lamb: the full-size Lamb benchmark (Cs = 150 m/s, Cp = 300 m/s, rho = 1900 kg/m^3, Ricker
 // f0 = 15 Hz, receivers at 8, 16, 24 m, 0-0.35 s), for the spectral-element box (order 4, explicit) at several
-// element sizes and for the mesher's hemisphere with tet4 / tet10, implicit and explicit, and the mass-lumped
-// P2+ elements (tet15, wedge21) on the tet10 mesh. Prints, per run:
+// element sizes and for the mesher's hemisphere with tet4 / tet10, implicit and explicit, the mass-lumped
+// P2+ elements (tet15, wedge21) on the tet10 mesh, and the hexahedral hemisphere of curved spectral elements. Prints, per run:
 // DOFs, nonzeros of the factor (implicit), peak memory, time per step, total wall time (mesh/setup included)
 // and the worst relative L2 error of vz and vr at 8, 16, 24 m over 0-0.35 s: the figure quoted for SPECFEM3D
 // (order-4 hexahedra, explicit, 2 MPI ranks on the 2 cores): ~8 % in 6 s (4 m), 1.7 % in 33 s (2.67 m),
@@ -18,7 +18,10 @@
 //                                                    #   consistent mass with conjugate gradients, the default;
 //                                                    #   ~5x the cost per simulated second of the HRZ run) |
 //                                                    #   p2plus-explicit:H (the tet10 mesh enriched into the
-//                                                    #   mass-lumped P2+ elements, nodal diagonal mass)
+//                                                    #   mass-lumped P2+ elements, nodal diagonal mass) |
+//                                                    #   hex:H (the hexahedral hemisphere of curved spectral
+//                                                    #   elements, order 4, R = 2 r_max) | hex-layered:0 |
+//                                                    #   hex-layered-damped:0 (the same on the layered soil)
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -31,6 +34,7 @@
 
 #include "lamb_error.hpp"
 #include "roadvib/common/resources.hpp"
+#include "roadvib/curved_sem/point_load.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 
@@ -75,7 +79,35 @@ int run_one(const std::string& spec) {
     t0 = r.input.t0_s, dt = r.dt_s, per_step = r.stepping_s / double(r.n_steps), dofs = long(r.n_dofs), rss = r.peak_rss_mb;
     note = fmt::format(" at 4-24 m; h {:.3f} m, absorbing layer {:.1f} m, stepping {:.1f} s", r.input.size_m,
                        r.input.absorbing_layer_m, r.stepping_s);
-  } else   if (method == "sem" || method == "sem-full") {
+  } else if (method == "hex" || method == "hex-layered" || method == "hex-layered-damped") {
+    // The hexahedral hemisphere (curved spectral elements of order 4, dashpots on the sphere of 2 r_max), on the
+    // homogeneous case or on the validation case's layered soil as "layered" above.
+    curved_sem::HexPointLoadCase c;
+    if (method == "hex") {
+      c.layers = {{0, soil}};
+      c.duration_s = duration;
+    } else {
+      const double beta = method == "hex-layered-damped" ? 6.366e-4 : 0.0;
+      const double inf = std::numeric_limits<double>::infinity();
+      const std::vector<reference::SoilLayer> stack{{1.5, 130, 260, 1800, beta}, {2.5, 180, 360, 1850, beta}, {inf, 250, 500, 1900, beta}};
+      layered.emplace();
+      for (const auto& l : stack) {
+        c.layers.push_back({l.thickness_m, fem::Material::from_speeds("layer", l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta, "layer")});
+        layered->layers.push_back({std::isfinite(l.thickness_m) ? l.thickness_m : 0.0, l.cs_m_s, l.cp_m_s, l.rho_kg_m3, beta});
+      }
+      receivers = {4, 8, 12, 16, 20, 24}, duration = 0.4;
+      c.t0_s = 0.08, c.duration_s = duration;
+    }
+    c.receiver_distances_m = receivers;
+    c.size_m = h;
+    c.progress = false;
+    const auto r = curved_sem::run_hex_point_load(c, log);
+    t = r.recorder.t_s();
+    for (std::size_t k = 0; k < receivers.size(); ++k) vz.push_back(r.recorder.series(k, 5)), vr.push_back(r.recorder.series(k, 4));
+    t0 = r.input.t0_s, dt = r.dt_s, per_step = r.stepping_s / double(r.n_steps), dofs = long(r.n_dofs), rss = r.peak_rss_mb;
+    note = fmt::format("; R {:g} m, core {:.3g} m, {} elements, stepping {:.1f} s", r.input.radius_m, r.input.core_m,
+                       r.n_elements, r.stepping_s);
+  } else if (method == "sem" || method == "sem-full") {
     sem::PointLoadBoxCase c;
     c.layers = {{0, soil}};
     c.receiver_distances_m = receivers;
@@ -139,7 +171,8 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   const std::vector<std::string> runs{"sem:4",           "sem:3.2",          "sem:2.667",       "sem:2",
                                       "sem-full:2.667",  "tet10-implicit:2", "tet10-explicit:2", "tet4-explicit:1",
-                                      "layered:0",       "layered-damped:0"};
+                                      "hex:3.556",       "hex:2.667",       "hex:2",
+                                      "layered:0",       "layered-damped:0", "hex-layered:0",   "hex-layered-damped:0"};
   int rc = 0;
   for (const auto& r : runs) rc |= std::system((std::string(argv[0]) + " " + r).c_str());
   return rc;

@@ -6,6 +6,7 @@
 #   roadvib_ground  what the two ground routes share: layers and their option text, the Ricker source,
 #                   receivers and receivers.csv, the resolution report
 #   roadvib_sem, roadvib_hemisphere  the two ground routes (spectral-element box; tetrahedra of the mesher)
+#   roadvib_curved_sem  curved spectral elements on the mesher's hexahedral hemisphere
 function(roadvib_runtime_layer name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   add_library(${name} STATIC ${srcs})
@@ -62,6 +63,11 @@ message(STATUS "roadvib: MPI domain decomposition: ${ROADVIB_HAS_MPI}")
 if(ROADVIB_BUILD_MESHER)
   roadvib_runtime_layer(roadvib_hemisphere hemisphere roadvib_fem roadvib_ground roadvib_element_kernels
                         roadvib_mesher)
+  # Curved spectral elements on the mesher's hexahedral hemisphere (explicit, matrix-free), threads by OpenMP.
+  roadvib_runtime_layer(roadvib_curved_sem curved_sem roadvib_sem roadvib_ground roadvib_mesher OpenMP::OpenMP_CXX)
+  if(ROADVIB_NATIVE AND ROADVIB_HAS_MARCH_NATIVE)
+    target_compile_options(roadvib_curved_sem PRIVATE -march=native)
+  endif()
 endif()
 # Post-processing of receiver histories: filters, PPV, spectra (FFTW), DIN 4150 values.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -7,7 +7,8 @@
 //   --mesh box (default): spectral elements of order 4 on a box with absorbing faces, explicit leapfrog,
 //       one quarter modelled by symmetry (runtime/sem): the accurate, fast route;
 //   --mesh hemisphere: the mesher's hemisphere of tet10 (or tet4) with the absorbing ring, implicit Newmark
-//       (the paper's kind of model; runtime/hemisphere).
+//       (the paper's kind of model; runtime/hemisphere), or with --elements hexahedral the mesher's hexahedral
+//       hemisphere of curved spectral elements with dashpots on the sphere, explicit (runtime/curved_sem).
 // Writes DIR/receivers.csv (receivers.csv layout), DIR/case.toml (the resolved options), DIR/run.json (sizes,
 // time and peak memory beside the estimate made before the run), and for a homogeneous
 // undamped run of a point force DIR/lamb_error.csv and DIR/lamb_reference.csv (closed form of Kausel 2013),
@@ -31,6 +32,7 @@
 #include "roadvib/common/resources.hpp"
 #include "roadvib/ground/layer_text.hpp"
 #include "roadvib/ground/receivers.hpp"
+#include "roadvib/curved_sem/point_load.hpp"
 #include "roadvib/hemisphere/point_load.hpp"
 #include "roadvib/sem/point_load_box.hpp"
 #include "roadvib/sem/surface_wave_reflection.hpp"
@@ -45,10 +47,11 @@ struct Options {
   std::string absorbing_layer = "auto", absorbing_kind = "sponge";
   double pml_alpha = 0, pml_kappa = sem::kPmlKappaMax;
   double depth = 0, absorbing_amplitude = 0.1, absorbing_growth = sem::kAutoLayerGrowth, source_radius = 0;
-  double f0 = 15, t0 = 0, force = 1000, duration = 0, fmax = 0, dt = 0, size = 0, extent = 0, radius = 30, ppw = 6;
+  double f0 = 15, t0 = 0, force = 1000, duration = 0, fmax = 0, dt = 0, size = 0, extent = 0, radius = 0, ppw = 6;
+  double core = 0, radial_size = 0;
   int order = 0, snapshot_every = 0;
   bool reflection_check = false;
-  std::string snapshot_part = "surface", scheme = "implicit", explicit_mass = "auto";
+  std::string snapshot_part = "surface", scheme = "implicit", explicit_mass = "auto", elements = "tetrahedral";
 };
 
 }  // namespace
@@ -89,7 +92,11 @@ int main(int argc, char** argv) {
   opts.add("source_radius_m", o.source_radius, "box: the force spread as a Gaussian pressure F exp(-r^2/a^2) / (pi a^2) of "
                   "this radius a, m (0: a point force); the reference takes the same load");
   opts.add("symmetry", o.symmetry, "box: quarter (symmetry planes x = 0, y = 0) | none");
-  opts.add("radius_m", o.radius, "hemisphere: radius, shell included, m");
+  opts.add("radius_m", o.radius, "hemisphere: radius, shell included, m (0: 30 m for tetrahedra, 1.5 times the farthest receiver for hexahedra)");
+  opts.add("elements", o.elements, "hemisphere: tetrahedral (the mesher's tetrahedra, shell and ring) | hexahedral (curved "
+                  "spectral elements of --order (4) on the hexahedral hemisphere, dashpots on the sphere, explicit)");
+  opts.add("core_m", o.core, "hemisphere, hexahedral: half-width of the rectilinear core, m (0: radius / 2.5)");
+  opts.add("radial_size_m", o.radial_size, "hemisphere, hexahedral: element length along the rays to the sphere, m (0: --size-m)");
   opts.add("scheme", o.scheme, "hemisphere: implicit (Newmark, consistent mass) | explicit (central difference, lumped mass)");
   opts.add("explicit_mass", o.explicit_mass, "hemisphere, explicit: auto (consistent for tet10, lumped for tet4) | lumped | consistent | nodal (order 2: the mass-lumped P2+ elements tet15 and wedge21)");
   opts.add("snapshot_every", o.snapshot_every, "box: VTU snapshot every N steps into DIR/snapshots + DIR/<part>.pvd (0: none)");
@@ -122,6 +129,7 @@ int main(int argc, char** argv) {
     // Validate everything before the output directory is created.
     sem::PointLoadBoxCase bc;
     hemisphere::PointLoadCase hc;
+    curved_sem::HexPointLoadCase xc;
     if (o.mesh == "box") {
       bc.layers = layers;
       bc.f0_hz = o.f0, bc.t0_s = o.t0, bc.force_N = o.force, bc.receiver_distances_m = distances;
@@ -136,17 +144,29 @@ int main(int argc, char** argv) {
       bc.snapshot_every = o.snapshot_every, bc.snapshot_part = o.snapshot_part;
       bc = sem::resolved(bc);
       o.order = bc.order;
+    } else if (o.elements == "hexahedral") {
+      require(o.source_radius == 0, "--source-radius-m", "the hemisphere takes a point force only (give 0)");
+      require(o.symmetry == "quarter" || o.symmetry == "none", "--symmetry", "must be quarter or none");
+      xc.layers = layers;
+      xc.f0_hz = o.f0, xc.t0_s = o.t0, xc.force_N = o.force, xc.receiver_distances_m = distances;
+      xc.duration_s = o.duration, xc.fmax_hz = o.fmax, xc.dt_s = o.dt, xc.order = o.order == 0 ? 4 : o.order;
+      xc.size_m = o.size, xc.points_per_wavelength = o.ppw, xc.radius_m = o.radius, xc.core_m = o.core;
+      xc.radial_size_m = o.radial_size, xc.quarter = o.symmetry == "quarter";
+      xc = curved_sem::resolved(xc);
+      o.order = xc.order, o.radius = xc.radius_m;
+      require_memory(curved_sem::estimate_hex_point_load(xc), "--size-m", "a larger --size-m, a smaller --radius-m or a lower --fmax-hz");
     } else {
+      require(o.elements == "tetrahedral", "--elements", "must be tetrahedral or hexahedral, got '" + o.elements + "'");
       require(o.source_radius == 0, "--source-radius-m", "the hemisphere takes a point force only (give 0)");
       for (const auto& l : layers) hc.layers.push_back({l.thickness_m, l.material});
       hc.f0_hz = o.f0, hc.t0_s = o.t0, hc.force_N = o.force, hc.receiver_distances_m = distances;
-      hc.duration_s = o.duration, hc.fmax_hz = o.fmax, hc.dt_s = o.dt, hc.radius_m = o.radius, hc.size_m = o.size;
+      hc.duration_s = o.duration, hc.fmax_hz = o.fmax, hc.dt_s = o.dt, hc.radius_m = o.radius == 0 ? 30.0 : o.radius, hc.size_m = o.size;
       hc.order = o.order == 0 ? 2 : o.order;
       require(o.scheme == "implicit" || o.scheme == "explicit", "--scheme", "must be implicit or explicit");
       hc.scheme = o.scheme;
       hc.explicit_mass = o.explicit_mass;
       hc = hemisphere::resolved(hc);
-      o.order = hc.order;
+      o.order = hc.order, o.radius = hc.radius_m;
       // Before anything is meshed: a run that would not fit is refused with the figures (the run prints the
       // estimate).
       hemisphere::require_point_load_fits(hc, hemisphere::estimate_point_load(hc));
@@ -190,6 +210,12 @@ int main(int argc, char** argv) {
       run = {{"mesh", "box"}, {"elements", res.n_elements}, {"nodes", res.n_nodes}, {"dofs", res.n_dofs},
              {"steps", res.n_steps}, {"dt_s", res.dt_s}, {"setup_s", res.setup_s}, {"stepping_s", res.stepping_s},
              {"peak_memory_mb", res.peak_rss_mb}, {"warnings", res.warnings}, {"estimate", estimate_json(res.estimate)}};
+    } else if (o.elements == "hexahedral") {
+      const auto res = curved_sem::run_hex_point_load(xc, std::cout);
+      take(res.recorder, res.input.t0_s);
+      run = {{"mesh", "hemisphere"}, {"element_kind", "hexahedral"}, {"elements", res.n_elements}, {"nodes", res.n_nodes},
+             {"dofs", res.n_dofs}, {"steps", res.n_steps}, {"dt_s", res.dt_s}, {"setup_s", res.setup_s},
+             {"stepping_s", res.stepping_s}, {"peak_memory_mb", res.peak_rss_mb}, {"estimate", estimate_json(res.estimate)}};
     } else {
       const auto res = hemisphere::run_point_load(hc, std::cout);
       take(res.recorder, res.input.t0_s);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "roadvib/mesh/element.hpp"
+#include "roadvib/mesh/hex_hemisphere.hpp"
 #include "roadvib/mesh/mesh_io.hpp"
 
 namespace roadvib::mesh {
@@ -89,6 +90,39 @@ void write_vtu(const std::filesystem::path& path, const GroundMesh& m) {
   array(f, "Int32", "requested_point", 1, requested);
   array(f, "Int32", "tied", 1, tied);
   f << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  if (!f) throw std::runtime_error("error writing " + path.string());
+}
+
+void write_hex_vtu(const std::filesystem::path& path, const HexHemisphere& m) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+  std::vector<double> xyz;
+  xyz.reserve(3 * m.nodes.size());
+  for (const auto& p : m.nodes) xyz.insert(xyz.end(), p.begin(), p.end());
+  // VTK_TRIQUADRATIC_HEXAHEDRON order: corners, the 12 mid-edges (bottom, top, vertical), the face centres
+  // (x-, x+, y-, y+, z-, z+), the centre; as lexicographic indices i + 3 j + 9 k of Hex27.
+  static constexpr int vtk[27] = {0, 2, 8, 6, 18, 20, 26, 24, 1, 5, 7, 3, 19, 23, 25, 21, 9, 11, 17, 15, 12, 14, 10, 16, 4, 22, 13};
+  std::vector<std::int64_t> conn, offsets;
+  std::vector<std::uint8_t> types(m.elements.size(), 29);
+  std::vector<std::int32_t> block(m.block.begin(), m.block.end()), sphere(m.on_sphere.begin(), m.on_sphere.end());
+  for (const auto& h : m.elements) {
+    for (int i : vtk) conn.push_back(static_cast<std::int64_t>(h[std::size_t(i)]));
+    offsets.push_back(static_cast<std::int64_t>(conn.size()));
+  }
+  f << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+    << "  <UnstructuredGrid>\n"
+    << "    <Piece NumberOfPoints=\"" << m.nodes.size() << "\" NumberOfCells=\"" << types.size() << "\">\n"
+    << "      <Points>\n";
+  array(f, "Float64", "coordinates_m", 3, xyz);
+  f << "      </Points>\n      <Cells>\n";
+  array(f, "Int64", "connectivity", 1, conn);
+  array(f, "Int64", "offsets", 1, offsets);
+  array(f, "UInt8", "types", 1, types);
+  f << "      </Cells>\n      <CellData Scalars=\"block\">\n";
+  array(f, "Int32", "block", 1, block);
+  array(f, "Int32", "on_sphere", 1, sphere);
+  f << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   if (!f) throw std::runtime_error("error writing " + path.string());
 }
 

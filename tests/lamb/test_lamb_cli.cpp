@@ -56,6 +56,9 @@ TEST(LambCli, BadInputNamesTheItemAndWritesNothing) {
       {"--order 9", "--order"},
       {"--mesh hemisphere --order 3", "--order"},
       {"--mesh cube", "--mesh"},
+      {"--mesh hemisphere --elements prisms", "--elements"},
+      {"--mesh hemisphere --elements hexahedral --receivers-m 4 --radius-m 20 --core-m 12", "--core-m"},
+      {"--mesh hemisphere --elements hexahedral --receivers-m 4,50 --radius-m 30", "--receivers-m"},
       {"--beta-s 0.001,0.002", "--beta-s"},
       {"--case " + toml.string(), "receviers_m"},
   };
@@ -102,5 +105,15 @@ TEST(LambCli, SmallHemisphereRunWritesReceivers) {
             0)
       << output;
   expect_run_outputs(output, out, "resolution at f_max");
+  fs::remove_all(out);
+}
+
+TEST(LambCli, SmallHexahedralHemisphereRunWritesReceivers) {
+  const fs::path out = fs::temp_directory_path() / "roadvib_lamb_cli_hex";
+  fs::remove_all(out);
+  std::string output;
+  ASSERT_EQ(run("--mesh hemisphere --elements hexahedral --ricker-f0-hz 30 --receivers-m 2,3 --duration-s 0.06", out, output), 0)
+      << output;
+  expect_run_outputs(output, out, "GLL intervals per shear wavelength");
   fs::remove_all(out);
 }
