@@ -136,9 +136,11 @@ void check_ground_case(const GroundCase& c) {
                       ground_ranks()));
   require(!c.forces.empty(), "--forces", "a contact_forces.csv of the vehicle step is required");
   require(!c.out.empty(), "--out", "an output directory is required");
-  require(c.mesh.empty(), "--mesh",
-          "reading mesh_ground's tetrahedral mesh is not supported by the spectral-element ground model (it builds its "
-          "own box from --soil, --road and the resolution target); leave --mesh out");
+  require(c.mesh.empty() || c.method == "direct", "--mesh",
+          "the hexahedral hemisphere (--mesh) runs the moving loads directly; the Green's functions (--method green) "
+          "need the box: give --method direct or leave --mesh out");
+  require(c.mesh.empty() || ground_ranks() == 1, "--mesh",
+          fmt::format("the hexahedral hemisphere (--mesh) runs on one process, not on {} (mpirun -np)", ground_ranks()));
   require(c.output_dt >= 0, "--output-dt-s", "must not be negative");
   (void)checkpoint_folder(c);  // --checkpoint-every-s, --resume
   // The box and the resolution target, checked here under the options' names before any work.

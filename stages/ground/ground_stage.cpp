@@ -6,6 +6,7 @@
 #include "ground_checkpoint.hpp"
 #include "ground_setup.hpp"
 #include "green_route.hpp"
+#include "hemisphere_route.hpp"
 #include "process_ranks.hpp"
 
 #include <algorithm>
@@ -58,7 +59,8 @@ std::string receiver_name(double d) { return fmt::format("d{:g}m", d + 0.0); }
 
 void ground_schema(Schema& s, GroundCase& c) {
   s.add_path("forces", c.forces, "contact_forces.csv of the vehicle step (required)", "-");
-  s.add_path("mesh", c.mesh, "output directory of mesh_ground (not read by the spectral-element model; see README)", "-");
+  s.add_path("mesh", c.mesh, "output directory of mesh_ground --elements hexahedral: run on its hexahedral hemisphere "
+             "(curved spectral elements, dashpots and springs on the sphere) instead of the box", "-");
   s.add_path("out", c.out, "output directory (required)", "-");
   s.add_text("receivers_m", "receiver distances from the vehicle's centre line, m (receiver at y = -d: negative d on the "
              "+y side): list \"-8,0,8,16\" or range \"0:24\" (every metre)",
@@ -153,7 +155,9 @@ void run_ground_stage(const GroundCase& c) {
   const std::filesystem::path checkpoints = checkpoint_folder(c);
   const GroundSetup s = prepare_ground(c);
   try {
-    if (c.method == "green")
+    if (!c.mesh.empty())
+      run_hemisphere_route(c, s);
+    else if (c.method == "green")
       run_green_route(c, s, checkpoints);
     else
       run_direct_route(c, s, checkpoints);

@@ -45,7 +45,7 @@ TEST(CurvedSemOperator, EqualsTheBrickKernelOnTheCore) {
   const int order = 4;
   const CurvedElastic model(m, order, {soil}, region0);
   sem::BoxGrid g;
-  g.order = order, g.x_m = m.core_x_m, g.y_m = m.core_x_m, g.z_m = m.core_z_m;
+  g.order = order, g.x_m = m.core_x_m, g.y_m = m.core_y_m, g.z_m = m.core_z_m;
   const sem::ElasticBox box(g, {soil}, std::vector<std::uint16_t>(g.n_elements(), 0));
   const auto xs = sem::node_coordinates(g.x_m, box.gll()), zs = sem::node_coordinates(g.z_m, box.gll());
   // The box's nodes in the curved mesh's numbering (by position).

@@ -89,7 +89,7 @@ GllMesh gll_mesh(const mesh::HexHemisphere& m, int order) {
 
 CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vector<fem::Material> regions,
                              const std::function<std::uint16_t(const std::array<double, 3>&)>& region_at, bool dashpots)
-    : mesh_(gll_mesh(m, order)) {
+    : mesh_(gll_mesh(m, order)), radius_m_(m.spec.radius_m) {
   const std::size_t n = std::size_t(order) + 1, n3 = n * n * n, ne = mesh_.n_elements;
   const auto& gl = mesh_.gll;
   geom_.resize(ne * n3 * kGeom);
@@ -177,12 +177,17 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
         const double cp = mat.rho_kg_m3 * mat.cp_m_s() * area, cs = mat.rho_kg_m3 * mat.cs_m_s() * area;
         const std::uint32_t node = mesh_.element(e)[a + n * (b + n * (n - 1))];
         auto [it, fresh] = slot.try_emplace(node, dashpot_.size());
-        if (fresh) dashpot_node_.push_back(node), dashpot_.push_back({});
+        if (fresh) dashpot_node_.push_back(node), dashpot_.push_back({}), sphere_ga_.push_back({});
         auto& d = dashpot_[it->second];
+        auto& ga = sphere_ga_[it->second];
         // rho (cp n n^T + cs (I - n n^T)) = rho cs I + rho (cp - cs) n n^T
         const int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
-        for (int k = 0; k < 6; ++k)
+        const double gA = mat.mu_Pa() * area;
+        ga[0] += gA;
+        for (int k = 0; k < 6; ++k) {
           d[std::size_t(k)] += (ij[k][0] == ij[k][1] ? cs : 0.0) + (cp - cs) * nv[ij[k][0]] * nv[ij[k][1]];
+          ga[std::size_t(k + 1)] += gA * nv[ij[k][0]] * nv[ij[k][1]];
+        }
       }
   }
   // Greedy colouring over shared corners (conforming hexahedra that share any point share a corner).
@@ -202,6 +207,15 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
     colour[e] = k;
     if (std::size_t(k) >= colours_.size()) colours_.resize(std::size_t(k) + 1);
     colours_[std::size_t(k)].push_back(std::uint32_t(e));
+  }
+}
+
+void CurvedElastic::set_boundary_springs(double alpha_n, double alpha_t) {
+  spring_.assign(sphere_ga_.size(), {});
+  for (std::size_t k = 0; k < sphere_ga_.size(); ++k) {
+    const auto& ga = sphere_ga_[k];
+    for (int c = 0; c < 6; ++c)
+      spring_[k][std::size_t(c)] = ((c < 3 ? alpha_t * ga[0] : 0.0) + (alpha_n - alpha_t) * ga[std::size_t(c + 1)]) / radius_m_;
   }
 }
 
@@ -262,7 +276,20 @@ void CurvedElastic::element_force(std::size_t e, const double* u, const double* 
 }
 
 void CurvedElastic::subtract_internal_force(const double* u, const double* v, double* f) const {
-  for (const auto& list : colours_) {
+  subtract_internal_force(colours_, u, v, f);
+}
+
+std::vector<std::vector<std::uint32_t>> CurvedElastic::colour_subset(const std::vector<std::uint8_t>& member) const {
+  std::vector<std::vector<std::uint32_t>> out(colours_.size());
+  for (std::size_t c = 0; c < colours_.size(); ++c)
+    for (auto e : colours_[c])
+      if (member[e]) out[c].push_back(e);
+  return out;
+}
+
+void CurvedElastic::subtract_internal_force(const std::vector<std::vector<std::uint32_t>>& subset, const double* u,
+                                            const double* v, double* f) const {
+  for (const auto& list : subset) {
     const auto count = static_cast<long>(list.size());
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < count; ++k) {

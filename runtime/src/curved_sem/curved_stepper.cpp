@@ -10,6 +10,7 @@
 #include "roadvib/common/error.hpp"
 #include "roadvib/fem/largest_eigenvalue.hpp"
 #include "roadvib/fem/stable_step.hpp"
+#include "roadvib/sem/explicit_stepper.hpp"
 
 namespace roadvib::curved_sem {
 
@@ -28,18 +29,98 @@ double max_eigenvalue(const CurvedElastic& model, int iterations) {
   return fem::power_iteration_largest(fem::start_vector(n, 12345, &fixed), iterations, product);
 }
 
-double stable_step_s(const CurvedElastic& model, double lambda_max) {
+double stable_step_s(const CurvedElastic& model, double lambda_max, double tau_s) {
   const double w = std::sqrt(lambda_max);
-  return model.has_damping() ? fem::lagged_damping_limit_s(w, model.beta_max_s() * w / 2) : 2 / w;
+  if (!model.has_damping()) return 2 / w;
+  if (tau_s > 0) return 2 / (w * std::sqrt(1 + model.beta_max_s() / tau_s));
+  return fem::lagged_damping_limit_s(w, model.beta_max_s() * w / 2);
 }
 
-CurvedStepper::CurvedStepper(const CurvedElastic& model, double dt_s, double lambda_max)
-    : model_(model), dt_(dt_s), dt_stable_(stable_step_s(model, 1.05 * lambda_max)) {
+CurvedLtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::vector<std::uint8_t>& fine, double safety,
+                                       double dt_s, double lambda_max, double tau_s) {
+  CurvedLtsPlan plan;
+  std::vector<std::uint8_t> coarse(fine.size());
+  for (std::size_t e = 0; e < fine.size(); ++e) coarse[e] = !fine[e];
+  const auto subset = model.colour_subset(coarse);
+  // omega_max^2 of the coarse elements alone (the same power iteration as max_eigenvalue).
+  const std::size_t n = model.n_dofs();
+  const auto& m = model.node_mass_kg();
+  const auto& fixed = model.constrained();
+  std::vector<double> z(n);
+  const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {
+    for (std::size_t i = 0; i < n; ++i) z[i] = fixed[i] ? 0.0 : x[i] / std::sqrt(m[i / 3]);
+    std::fill(y.begin(), y.end(), 0.0);
+    model.subtract_internal_force(subset, z.data(), nullptr, y.data());
+    for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
+  };
+  const double lambda_c = fem::power_iteration_largest(fem::start_vector(n, 12345, &fixed), 60, product);
+  plan.coarse_stable_dt_s = stable_step_s(model, 1.05 * lambda_c, tau_s);
+  plan.fine_stable_dt_s = 2 / std::sqrt(1.05 * lambda_max);
+  plan.dt_s = dt_s > 0 ? dt_s : safety * plan.coarse_stable_dt_s;
+  if (plan.dt_s > plan.coarse_stable_dt_s)
+    throw InputError("--dt-s", fmt::format("{:.4g} s is above the stable step {:.4g} s of the soil's elements (the road's "
+                                           "are substepped): give at most {:.4g} s, or 0 for 0.9 of it",
+                                           plan.dt_s, plan.coarse_stable_dt_s, plan.coarse_stable_dt_s));
+  // The fine modes stay stable while dt^2 omega^2 <= 2 (1 + 1 / delta) P'(1) (the box's rule, sem/explicit_stepper.cpp).
+  const double need = plan.dt_s * plan.dt_s / (safety * safety * plan.fine_stable_dt_s * plan.fine_stable_dt_s) * 4;
+  int p = std::max(1, int(std::ceil(plan.dt_s / (safety * plan.fine_stable_dt_s) - 1e-9)));
+  for (;; ++p) {
+    const auto c = sem::lts_chebyshev(p, sem::kLtsNu);
+    if (2 * (1 + 1 / c.delta) * c.slope >= need) break;
+  }
+  plan.substeps = p;
+  return plan;
+}
+
+CurvedStepper::CurvedStepper(const CurvedElastic& model, double dt_s, double lambda_max, double tau_s)
+    : model_(model), dt_(dt_s), dt_stable_(stable_step_s(model, 1.05 * lambda_max, tau_s)) {
   require(dt_s > 0 && dt_s <= dt_stable_, "--dt-s",
           fmt::format("the explicit step {:.4g} s is above the stable limit {:.4g} s of this mesh and damping", dt_s,
                       dt_stable_));
+  init(tau_s);
+}
+
+CurvedStepper::CurvedStepper(const CurvedElastic& model, double dt_s, double tau_s, const std::vector<std::uint8_t>& fine,
+                             int substeps)
+    : model_(model), dt_(dt_s), dt_stable_(0), p_(substeps) {
+  require(dt_s > 0, "--dt-s", "must be positive");
+  init(tau_s);
+  const std::size_t n = model.n_dofs(), nn = model.mesh().nodes.size(), ppe = model.mesh().points_per_element();
+  std::vector<std::uint8_t> fine_node(nn, 0), sub_node(nn, 0), touch(model.n_elements(), 0);
+  for (std::size_t e = 0; e < model.n_elements(); ++e) {
+    if (!fine[e]) continue;
+    require(model.beta_s(e) == 0, "local time stepping", "the fine elements (the road) must be undamped");
+    for (std::size_t q = 0; q < ppe; ++q) fine_node[model.mesh().element(e)[q]] = 1;
+  }
+  for (std::size_t e = 0; e < model.n_elements(); ++e) {
+    for (std::size_t q = 0; q < ppe; ++q) touch[e] = touch[e] || fine_node[model.mesh().element(e)[q]];
+    if (touch[e])
+      for (std::size_t q = 0; q < ppe; ++q) sub_node[model.mesh().element(e)[q]] = 1;
+  }
+  touch_fine_ = model.colour_subset(touch);
+  for (std::size_t nd = 0; nd < nn; ++nd)
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (fine_node[nd]) fine_dofs_.push_back(3 * nd + c);
+      if (sub_node[nd]) sub_dofs_.push_back(3 * nd + c);
+    }
+  uc_.assign(n, 0), zf_.assign(n, 0), y_.assign(n, 0), d_.assign(n, 0), d_prev_.assign(n, 0), wl_.assign(n, 0);
+  const auto ch = sem::lts_chebyshev(p_, sem::kLtsNu);
+  lts_delta_ = ch.delta, lts_alpha_ = dt_ * dt_ / (2 * ch.slope);
+  // Stability of the whole scheme: dt^2 lambda(A_p) / 4 < 1, and the coarse elements' damped bound.
+  const double lambda_lts = 1.05 * std::abs(lts_operator_eigenvalue(60));
+  const double ratio = dt_ * dt_ * lambda_lts / 4;
+  dt_stable_ = dt_ / std::sqrt(ratio);  // where the ratio would reach 1 at these substeps (indicative)
+  require(ratio < 1, "--dt-s",
+          fmt::format("the explicit step {:.4g} s with {} substeps is unstable (dt^2 lambda / 4 of the local time stepping "
+                      "operator {:.3g}, must stay below 1)", dt_s, p_, ratio));
+}
+
+void CurvedStepper::init(double tau_s) {
+  if (tau_s > 0 && model_.has_damping()) decay_ = std::exp(-dt_ / (2 * tau_s));
+  const auto& model = model_;
   const std::size_t n = model.n_dofs();
   u_.assign(n, 0.0), u_prev_ = v_ = v_prev_ = r_ = u_;
+  if (decay_ > 0) w1_ = w2_ = w_ = u_;
   inv_m_dt_.resize(n);
   const auto& m = model.node_mass_kg();
   for (std::size_t i = 0; i < n; ++i) inv_m_dt_[i] = model.constrained()[i] ? 0.0 : dt_ / m[i / 3];
@@ -71,7 +152,25 @@ void CurvedStepper::step(const std::vector<std::pair<std::size_t, double>>& f_ex
   const std::size_t n = u_.size();
   std::fill(r_.begin(), r_.end(), 0.0);
   for (const auto& [dof, F] : f_ext) r_[dof] += F;
-  model_.subtract_internal_force(u_.data(), model_.has_damping() ? v_.data() : nullptr, r_.data());
+  if (decay_ > 0)
+    for (std::size_t i = 0; i < n; ++i) w_[i] = 2 * w1_[i] - w2_[i];
+  const bool lts = !fine_dofs_.empty();
+  if (lts) {
+    uc_ = u_;
+    for (std::size_t i : fine_dofs_) uc_[i] = 0;
+  }
+  model_.subtract_internal_force(lts ? uc_.data() : u_.data(), !model_.has_damping() ? nullptr : decay_ > 0 ? w_.data() : v_.data(),
+                                 r_.data());
+  const auto& springs = model_.spring_blocks();
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    const std::size_t d = 3 * std::size_t(model_.dashpot_nodes()[k]);
+    const auto& b = springs[k];
+    const double* x = u_.data() + d;
+    r_[d] -= b[0] * x[0] + b[3] * x[1] + b[5] * x[2];
+    r_[d + 1] -= b[3] * x[0] + b[1] * x[1] + b[4] * x[2];
+    r_[d + 2] -= b[5] * x[0] + b[4] * x[1] + b[2] * x[2];
+  }
+  if (lts) fine_substeps(u_.data(), r_);
   v_prev_ = v_;
   u_prev_ = u_;
   // Nodes without dashpots: v += dt / m r; the dashpot nodes are solved afterwards from the old velocity.
@@ -90,7 +189,56 @@ void CurvedStepper::step(const std::vector<std::pair<std::size_t, double>>& f_ex
       v_[d + std::size_t(r)] = L[std::size_t(3 * r)] * b[0] + L[std::size_t(3 * r + 1)] * b[1] + L[std::size_t(3 * r + 2)] * b[2];
   }
   for (std::size_t i = 0; i < n; ++i) u_[i] += dt_ * v_[i];
+  if (decay_ > 0)
+    for (std::size_t i = 0; i < n; ++i) {
+      w1_[i] = decay_ * w1_[i] + (1 - decay_) * v_[i];
+      w2_[i] = decay_ * w2_[i] + (1 - decay_) * w1_[i];
+    }
   t_ += dt_;
+}
+
+void CurvedStepper::fine_substeps(const double* u, std::vector<double>& r) {
+  // The box's stabilised LF-LTS in the increment d = z - u_n (sem/explicit_stepper.cpp, fine_substeps):
+  //   d_1 = delta alpha g,  d_{m+1} = 2 delta d_m - d_{m-1} + 2 delta alpha (T_m(delta) g - B d_m),
+  //   a_n = 2 d_p / (dt^2 T_p(delta)),  B = M^-1 K P,  g = w - B u_n,  w = M^-1 r.
+  const auto& m = model_.node_mass_kg();
+  const auto& fixed = model_.constrained();
+  for (std::size_t i : sub_dofs_) wl_[i] = fixed[i] ? 0.0 : r[i] / m[i / 3], d_[i] = 0, d_prev_[i] = 0;
+  double t_prev = 1, t_cur = 1;  // T_{m-1}(delta), T_m(delta)
+  for (int s = 0; s < p_; ++s) {
+    for (std::size_t i : fine_dofs_) zf_[i] = t_cur * u[i] + d_[i];
+    for (std::size_t i : sub_dofs_) y_[i] = 0;
+    model_.subtract_internal_force(touch_fine_, zf_.data(), nullptr, y_.data());
+    const double c = 2 * lts_delta_ * lts_alpha_;
+    for (std::size_t i : sub_dofs_) {
+      const double acc = fixed[i] ? 0.0 : t_cur * wl_[i] + y_[i] / m[i / 3];
+      const double dn = s == 0 ? 0.5 * c * acc : 2 * lts_delta_ * d_[i] - d_prev_[i] + c * acc;
+      d_prev_[i] = d_[i], d_[i] = dn;
+    }
+    const double t_next = s == 0 ? lts_delta_ : 2 * lts_delta_ * t_cur - t_prev;
+    t_prev = t_cur, t_cur = t_next;
+  }
+  const double scale = 2 / (dt_ * dt_ * t_cur);
+  for (std::size_t i : sub_dofs_) r[i] = fixed[i] ? 0.0 : m[i / 3] * scale * d_[i];
+}
+
+double CurvedStepper::lts_operator_eigenvalue(int iterations) {
+  // u_{n+1} - 2 u_n + u_{n-1} = -dt^2 A_p u_n, A_p M-symmetric: its largest eigenvalue by power iteration.
+  const std::size_t n = model_.n_dofs();
+  const auto& m = model_.node_mass_kg();
+  const auto& fixed = model_.constrained();
+  std::vector<double> r(n);
+  const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {
+    uc_ = x;
+    for (std::size_t i : fine_dofs_) uc_[i] = 0;
+    std::fill(r.begin(), r.end(), 0.0);
+    model_.subtract_internal_force(uc_.data(), nullptr, r.data());
+    fine_substeps(x.data(), r);
+    for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -r[i] / m[i / 3];
+  };
+  std::vector<double> weights(n);
+  for (std::size_t i = 0; i < n; ++i) weights[i] = m[i / 3];
+  return fem::power_iteration_largest(fem::start_vector(n, 54321, &fixed), iterations, product, weights);
 }
 
 double CurvedStepper::energy_j() const {

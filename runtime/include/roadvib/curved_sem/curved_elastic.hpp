@@ -60,6 +60,13 @@ class CurvedElastic {
   /// The dashpots: per node on the sphere, its index and the symmetric 3 x 3 block (xx, yy, zz, xy, yz, xz), N s/m.
   const std::vector<std::uint32_t>& dashpot_nodes() const { return dashpot_node_; }
   const std::vector<std::array<double, 6>>& dashpot_blocks() const { return dashpot_; }
+  /// The viscous-spring boundary's springs on the sphere (Liu et al., Earthquake Eng. Eng. Vib. 5 (2006) 93):
+  /// per dashpot node the block (G A / R) (alpha_T I + (alpha_N - alpha_T) n n^T), R the sphere's radius (the
+  /// distance from the model's centre, where the loads are), N/m; empty until set_boundary_springs. The defaults
+  /// alpha_N = 2, alpha_T = 1 hold a sustained point load at Boussinesq's static deflection within 2 % at 4-8 m on
+  /// spheres of 24 and 36 m (test_curved_sem_static_load; Liu's 1.33 and 0.67 leave it 11-23 % too soft there).
+  void set_boundary_springs(double alpha_n = 2.0, double alpha_t = 1.0);
+  const std::vector<std::array<double, 6>>& spring_blocks() const { return spring_; }
   bool has_damping() const { return beta_max_ > 0; }
   double beta_max_s() const { return beta_max_; }
   /// The smallest and largest element edge (between corner points), m.
@@ -70,6 +77,13 @@ class CurvedElastic {
 
   /// f -= K (u + beta v) over all elements (v may be null: f -= K u). Threads: OpenMP.
   void subtract_internal_force(const double* u, const double* v, double* f) const;
+  /// The same over a subset of the elements, as colour_subset gives it.
+  void subtract_internal_force(const std::vector<std::vector<std::uint32_t>>& subset, const double* u, const double* v,
+                               double* f) const;
+  /// The elements flagged in `member` (one flag per element), by colour.
+  std::vector<std::vector<std::uint32_t>> colour_subset(const std::vector<std::uint8_t>& member) const;
+  /// beta of element e, s.
+  double beta_s(std::size_t e) const { return beta_[e]; }
 
  private:
   template <int N>
@@ -81,7 +95,9 @@ class CurvedElastic {
   std::vector<double> mass_;
   std::vector<std::uint8_t> fixed_;
   std::vector<std::uint32_t> dashpot_node_;
-  std::vector<std::array<double, 6>> dashpot_;
+  std::vector<std::array<double, 6>> dashpot_, spring_;
+  std::vector<std::array<double, 7>> sphere_ga_;  // per dashpot node: sum G A, sum G A n n^T (6)
+  double radius_m_ = 0;
   std::vector<std::vector<std::uint32_t>> colours_;
   double beta_max_ = 0, min_edge_ = 0, max_edge_ = 0;
 };

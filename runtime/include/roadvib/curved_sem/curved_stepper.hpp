@@ -6,6 +6,15 @@
 // damping lagged by half a step. Stable step: 2 / omega_max with omega_max^2 from power iteration on M^-1 K
 // (raised by 5 %, as the box does), reduced for the lagged damping to 2 / omega (sqrt(1 + xi^2) - xi),
 // xi = beta_max omega / 2 (fem::lagged_damping_limit_s). The centred dashpots do not lower it.
+// The sphere's springs (CurvedElastic::set_boundary_springs) act on u_n: f_n - K_b u_n.
+// Band-limited damping (tau > 0), as the box's stepper (sem/explicit_stepper.hpp): beta K acts on w = 2 w1 - w2,
+// two low-pass stages of the velocity of time constant T = 2 tau, w1 <- e w1 + (1 - e) v_{n+1/2},
+// w2 <- e w2 + (1 - e) w1, e = exp(-dt / T); its stable step is 2 / (omega sqrt(1 + beta / tau)).
+// Local time stepping (optional: `fine` elements, the road's stiff layers), the box's stabilised leapfrog LTS
+// (Diaz and Grote, SIAM J. Sci. Comput. 31 (2009) 1985; Grote, Michel and Sauter, Math. Comp. 90 (2021) 2603;
+// sem/explicit_stepper.hpp): the coarse step's forces from u with the fine DOFs zeroed, then p substeps of the
+// fine DOFs over the elements that touch them, the damping and the boundary in the coarse step (the fine
+// elements must be undamped). Its stability is checked on the LTS operator itself by power iteration.
 #pragma once
 
 #include <cstddef>
@@ -19,13 +28,28 @@ namespace roadvib::curved_sem {
 
 /// omega_max^2 of M^-1 K (power iteration, 60 products).
 double max_eigenvalue(const CurvedElastic& model, int iterations = 60);
-/// The stable step for omega_max^2 = lambda_max.
-double stable_step_s(const CurvedElastic& model, double lambda_max);
+/// The stable step for omega_max^2 = lambda_max (tau > 0: band-limited damping).
+double stable_step_s(const CurvedElastic& model, double lambda_max, double tau_s = 0);
+
+/// The local time stepping of a model: the step (safety times the coarse elements' stable step, or dt_s > 0) and
+/// the substeps of the fine elements.
+struct CurvedLtsPlan {
+  double dt_s = 0, coarse_stable_dt_s = 0, fine_stable_dt_s = 0;
+  int substeps = 1;
+};
+/// InputError("--dt-s") for a dt_s above the coarse elements' stable step.
+CurvedLtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::vector<std::uint8_t>& fine, double safety,
+                                       double dt_s, double lambda_max, double tau_s);
 
 class CurvedStepper {
  public:
   /// InputError("--dt-s") for a step above the stable limit.
-  CurvedStepper(const CurvedElastic& model, double dt_s, double lambda_max);
+  CurvedStepper(const CurvedElastic& model, double dt_s, double lambda_max, double tau_s = 0);
+  /// With local time stepping of the `fine` elements in `substeps` substeps (plan_local_time_stepping);
+  /// InputError("--dt-s") when the LTS operator is unstable at dt_s, InputError("local time stepping") for a
+  /// damped fine element.
+  CurvedStepper(const CurvedElastic& model, double dt_s, double tau_s, const std::vector<std::uint8_t>& fine, int substeps);
+  int substeps() const { return p_; }
   /// One step with the external nodal forces (dof, N) at time t().
   void step(const std::vector<std::pair<std::size_t, double>>& f_ext);
   double t() const { return t_; }
@@ -41,9 +65,18 @@ class CurvedStepper {
 
  private:
   const CurvedElastic& model_;
-  double dt_, dt_stable_, t_ = 0;
-  std::vector<double> u_, u_prev_, v_, v_prev_, r_;
+  double dt_, dt_stable_, t_ = 0, decay_ = 0;  // decay_: e of the band-limited damping (0: Kelvin-Voigt)
+  std::vector<double> u_, u_prev_, v_, v_prev_, r_, w1_, w2_, w_;
   std::vector<double> inv_m_dt_;                  // per DOF: dt / m
+  // Local time stepping: substeps, the fine and substep DOFs, the elements touching a fine DOF, the work arrays.
+  int p_ = 1;
+  double lts_delta_ = 1, lts_alpha_ = 0;
+  std::vector<std::size_t> fine_dofs_, sub_dofs_;
+  std::vector<std::vector<std::uint32_t>> touch_fine_;
+  std::vector<double> uc_, zf_, y_, d_, d_prev_, wl_;
+  void init(double tau_s);
+  void fine_substeps(const double* u, std::vector<double>& r);
+  double lts_operator_eigenvalue(int iterations);
   std::vector<std::array<double, 9>> lhs_inv_, rhs_;  // per dashpot node: (M/dt + C/2)^-1, (M/dt - C/2)
 };
 
