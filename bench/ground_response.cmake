@@ -2,6 +2,10 @@
 if(TARGET roadvib_pipeline)
   roadvib_add_bench(bench_ground_response SOURCES ground_response_bench.cpp ground_scaling.cpp
                     LIBS roadvib_pipeline CLI11::CLI11)
+  if(TARGET roadvib_mesher)  # --hemisphere meshes the hexahedral hemisphere
+    target_link_libraries(bench_ground_response PRIVATE roadvib_mesher)
+    target_compile_definitions(bench_ground_response PRIVATE ROADVIB_BENCH_HEMISPHERE)
+  endif()
   if(ROADVIB_HAS_MPI)  # --scaling starts ground_response under mpirun
     target_compile_definitions(bench_ground_response PRIVATE ROADVIB_MPIEXEC="${MPIEXEC_EXECUTABLE}"
                                ROADVIB_EXAMPLES_DIR="$<TARGET_FILE_DIR:ground_response>")

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     // Green's functions of the wheel tracks (--direct: moving load); over MPI ranks the moving-load run, which
     // the ranks share (the Green's-function route runs on one process).
     const int n_ranks = stages::ground_ranks();
-    rc.set_default("ground.method", std::string(n_ranks > 1 ? "direct" : "green"));
+    const bool hemisphere = rc.has("ground.route") && rc.text("ground.route") == "hemisphere";  // moving loads only
+    rc.set_default("ground.method", std::string(n_ranks > 1 || hemisphere ? "direct" : "green"));
     if (n_ranks > 1)
       std::printf("validation: %d MPI ranks: the ground step is the moving-load run, split into slabs along x; "
                   "rank 0 runs the vehicle step and the post-processing and writes every file\n",
@@ -119,7 +120,9 @@ int main(int argc, char** argv) {
     std::printf("\ntotal %.1f s, peak memory %.0f MB. Wrote %s and resolved_case.toml; plots: vehicle/contact_forces.png, "
                 "post/velocity_d8m.png (Fig. 6), post/ppv_vs_distance.png (Fig. 7); %s\n",
                 r.seconds(), r.peak_memory_mb(), dir->final_path("summary.json").c_str(),
-                direct ? "ParaView: ground/surface.pvd"
+                rc.has("ground.route") && rc.text("ground.route") == "hemisphere"
+                    ? "ground step on the hexahedral hemisphere (its mesh: mesh/hex_mesh.json)"
+                : direct ? "ParaView: ground/surface.pvd"
                        : "ground step by the Green's functions of the wheel tracks (--direct for the moving-load run and "
                          "its ParaView snapshots ground/surface.pvd)");
     return 0;

@@ -27,7 +27,11 @@ std::vector<Setting> make_settings() {
       {"vehicle", "contact_forces_csv", ValueType::text, Stage::none, "",
        "re-run from this contact_forces.csv instead of running the vehicle step", true},
       {"ground", "route", ValueType::text, Stage::none, "",
-       "ground route: box (spectral elements on a box; the only route that takes the moving tyre loads today)"},
+       "ground route: box (spectral elements on a box) | hemisphere (curved spectral elements on the mesher's hexahedral "
+       "hemisphere: [ground] mesh = a folder of mesh_ground --elements hexahedral, or built into OUT/mesh at the box's "
+       "element size and hemisphere_radius_m; the moving-load run)"},
+      {"ground", "hemisphere_radius_m", ValueType::number, Stage::none, "",
+       "route = hemisphere without a mesh: the sphere's radius, m (36)"},
       {"output", "dir", ValueType::text, Stage::none, "",
        "output directory (written as a whole: a finished run replaces the files of the run before it)", true}};
   stages::VehicleStageCase vc;

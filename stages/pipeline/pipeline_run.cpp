@@ -127,6 +127,16 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
   if (ranks) (void)stages::broadcast_text(dirs.vehicle.string() + "\n" + dirs.ground.string() + "\n" + dirs.post.string());
   if (c.run_vehicle) stage("truck_over_bump", Stage::vehicle, [&] { stages::run_vehicle_stage(c.vehicle, c.origin); });
   if (ranks && c.run_vehicle) stages::ranks_barrier();
+  if (c.build_mesh) {
+    // route = "hemisphere" without a mesh: the mesher's hexahedral hemisphere of this case first.
+    std::printf("mesh_ground --elements hexahedral: R = %g m -> %s\n", c.hemisphere_radius_m, c.ground.mesh.c_str());
+    std::fflush(stdout);
+    try {
+      build_hemisphere_mesh(c.ground, c.hemisphere_radius_m, c.ground.mesh);
+    } catch (const InputError& e) {
+      throw located(rc, c, Stage::ground, e);
+    }
+  }
   try {
     stage("ground_response", Stage::ground, [&] { stages::run_ground_stage(c.ground); });
   } catch (const Interrupted&) {

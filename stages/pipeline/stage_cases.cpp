@@ -1,6 +1,10 @@
 // stage_cases: the whole-run case applied to the stages' typed cases; check_case: the checks before a run.
 #include "stage_cases.hpp"
 
+#ifdef ROADVIB_HAS_MESHER
+#include "roadvib/mesh/hex_hemisphere.hpp"
+#endif
+
 #include <cstdlib>
 #include <fmt/format.h>
 #include <tuple>
@@ -105,16 +109,68 @@ std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs
   c->ground.out = dirs.ground.string();
   c->post.receivers = (dirs.ground / "receivers.csv").string();
   c->post.out = dirs.post.string();
+  if (rc.has("ground.route") && rc.text("ground.route") == "hemisphere") {
+    // The hemisphere takes the moving loads directly; a mesh is built unless the case names one.
+    if (c->ground.method == "green" && !rc.origin("ground.method").empty())
+      case_error(rc, "ground.method", "the hemisphere route runs the moving loads directly: give method = \"direct\" or "
+                                      "route = \"box\" for the Green's functions");
+    c->ground.method = "direct";
+    if (rc.has("ground.hemisphere_radius_m")) c->hemisphere_radius_m = std::stod(rc.text("ground.hemisphere_radius_m"));
+    if (c->ground.mesh.empty()) c->build_mesh = true, c->ground.mesh = (dirs.ground.parent_path() / "mesh").string();
+  }
   return c;
 }
 
+#ifdef ROADVIB_HAS_MESHER
+namespace {
+
+mesh::HexHemisphereSpec hemisphere_spec(const stages::GroundCase& g, double radius_m) {
+  mesh::GroundMeshSpec ms;
+  ms.layer_depths_m.clear();
+  double depth = 0;
+  for (std::size_t i = 0; i + 1 < g.soil.size(); ++i) ms.layer_depths_m.push_back(depth += g.soil[i].thickness_m);
+  ms.soil_layer_names.assign(g.soil.size(), "soil");
+  ms.road = !g.road.empty();
+  ms.road_layer_thickness_m.clear(), ms.road_layer_names.clear();
+  for (const auto& l : g.road) ms.road_layer_thickness_m.push_back(l.thickness_m), ms.road_layer_names.push_back(l.name);
+  ms.road_width_m = g.road_width, ms.road_axis_y_m = g.road_axis;
+  const double size = g.size > 0 ? g.size : g.order * g.soil.front().shear_speed() / g.fmax / g.ppw;  // the box's
+  mesh::HexHemisphereSpec spec;
+  try {
+    spec = mesh::resolved(mesh::hex_spec_from(mesh::resolved(ms), radius_m, size));
+  } catch (const std::invalid_argument& e) {
+    throw InputError("ground.hemisphere_radius_m", e.what());
+  }
+  return spec;
+}
+
+}  // namespace
+#endif
+
+void check_hemisphere_mesh(const stages::GroundCase& g, double radius_m) {
+#ifdef ROADVIB_HAS_MESHER
+  (void)hemisphere_spec(g, radius_m);
+#else
+  (void)g, (void)radius_m;
+  throw InputError("ground.route", "this build has no mesher (ROADVIB_BUILD_MESHER=OFF): route = \"hemisphere\" is not available");
+#endif
+}
+
+void build_hemisphere_mesh(const stages::GroundCase& g, double radius_m, const std::filesystem::path& dir) {
+  check_hemisphere_mesh(g, radius_m);
+#ifdef ROADVIB_HAS_MESHER
+  std::filesystem::create_directories(dir);
+  mesh::write_hex_json(dir / "hex_mesh.json", mesh::build_hex_hemisphere(hemisphere_spec(g, radius_m)));
+#else
+  (void)dir;
+#endif
+}
+
 void check_case(const RunCase& rc) {
-  if (rc.has("ground.route") && rc.text("ground.route") != "box")
-    case_error(rc, "ground.route",
-               rc.text("ground.route") == "hemisphere"
-                   ? "the hemisphere route (the mesher's tetrahedra) does not take the moving tyre loads yet: use "
-                     "route = \"box\" (lamb --mesh hemisphere runs it on Lamb's problem)"
-                   : "expected \"box\" or \"hemisphere\", got '" + rc.text("ground.route") + "'");
+  if (rc.has("ground.route") && rc.text("ground.route") != "box" && rc.text("ground.route") != "hemisphere")
+    case_error(rc, "ground.route", "expected \"box\" or \"hemisphere\", got '" + rc.text("ground.route") + "'");
+  if (rc.has("ground.hemisphere_radius_m") && !(std::stod(rc.text("ground.hemisphere_radius_m")) > 0))
+    case_error(rc, "ground.hemisphere_radius_m", "must be > 0");
   for (const char* id : {"vehicle.contact_forces_csv", "obstacle.profile_csv"}) {
     if (!rc.has(id) || rc.text(id).empty()) continue;
     const fs::path p = case_path(rc, id);
@@ -132,6 +188,7 @@ void check_case(const RunCase& rc) {
   }
   try {
     stages::check_ground_case(c->ground);
+    if (c->build_mesh) check_hemisphere_mesh(c->ground, c->hemisphere_radius_m);
   } catch (const InputError& e) {
     throw located(rc, *c, Stage::ground, e);
   }

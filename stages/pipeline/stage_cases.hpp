@@ -33,6 +33,10 @@ struct StageCases {
   vehicle::ItemOrigin origin;        // model parameter -> "FILE:LINE"
   std::filesystem::path forces_csv;  // the ground step's input (the vehicle stage's, or the case's re-run file)
   bool run_vehicle = true;
+  /// route = "hemisphere" without [ground] mesh: the hexahedral hemisphere is built into ground.mesh first, of
+  /// this radius (build_hemisphere_mesh).
+  bool build_mesh = false;
+  double hemisphere_radius_m = 36;
   Schema& schema(Stage s);
   const Schema& schema(Stage s) const { return const_cast<StageCases*>(this)->schema(s); }
 };
@@ -45,6 +49,13 @@ std::filesystem::path case_relative_path(const RunCase& rc, const std::string& i
 
 /// The stage cases of `rc` writing into `dirs`; keys the case leaves unset keep the stage's default.
 std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs);
+
+/// The hexahedral hemisphere of the ground case (its soil interfaces and road; elements of the box's size at its
+/// f_max, order and points per wavelength) of radius R, written to DIR/hex_mesh.json (mesh_ground --elements
+/// hexahedral writes the same). InputError("ground.hemisphere_radius_m") for a radius the road's core does not fit.
+void build_hemisphere_mesh(const stages::GroundCase& g, double radius_m, const std::filesystem::path& dir);
+/// The same checks without building (check_case calls it before any stage runs).
+void check_hemisphere_mesh(const stages::GroundCase& g, double radius_m);
 
 /// An InputError for key `id` carrying the file and line where the case set it.
 [[noreturn]] void case_error(const RunCase& rc, const std::string& id, const std::string& message);
