@@ -10,6 +10,7 @@
 //   ./build/default/bench/bench_moving_load --absorbing-layer-m auto         # with the absorbing layer
 //   ./build/default/bench/bench_moving_load --fmax-hz 25 --receivers-m 8,16  # a quicker look
 //   ./build/default/bench/bench_moving_load --method green                   # the Green's-function route
+//   ./build/default/bench/bench_moving_load --fmax-hz 25 --mesh DIR          # the hexahedral hemisphere of DIR
 //
 // The soil (loss factor 0.06 in every layer at 15 Hz, beta = eta / (2 pi 15 Hz)) is the validation case's
 // representative data. The ground stage's damping is its band-limited model (Kelvin-Voigt below 8 f_max); the
@@ -79,6 +80,9 @@ int main(int argc, char** argv) {
   app.add_option("--margin-m", margin, "the ground stage's x margin, m (default: the stage's)");
   app.add_option("--y-margin-m", y_margin, "the ground stage's y margin, m (default: the stage's)");
   app.add_option("--method", method, "the ground stage's route: direct (moving-load run) | green (Green's functions)");
+  std::string mesh_dir;
+  app.add_option("--mesh", mesh_dir, "the hexahedral hemisphere of this folder (mesh_ground --elements hexahedral --no-road) "
+                                     "instead of the box (the moving-load run)");
   app.add_option("--green-cache", green_cache, "the ground stage's Green's-function cache (default: its own)");
   app.add_option("--damping-model", damping, "the ground stage's damping model: band-limited | kelvin-voigt");
   app.add_option("--size-m", size, "the ground stage's element edge, m (0: from its resolution target)");
@@ -109,6 +113,7 @@ int main(int argc, char** argv) {
   if (amplitude > 0) gc.absorbing_amplitude = amplitude;
   gc.absorbing_kind = kind, gc.pml_alpha = pml_alpha, gc.pml_kappa = pml_kappa;
   gc.size = size, gc.damping = damping, gc.method = method, gc.green_cache = green_cache;
+  if (!mesh_dir.empty()) gc.mesh = mesh_dir, gc.method = "direct";
   const auto gr = stage("ground_response", [&] { stages::run_ground_stage(gc); });
 
   // The ground stage's record: receivers.csv in the force file's time, output step gc.output_dt.

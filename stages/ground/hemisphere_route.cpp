@@ -14,6 +14,7 @@
 #include "roadvib/common/point_index.hpp"
 #include "roadvib/common/progress.hpp"
 #include "roadvib/curved_sem/curved_stepper.hpp"
+#include "roadvib/ground/layer_text.hpp"
 #include "roadvib/mesh/hex_hemisphere.hpp"
 
 namespace roadvib::stages {
@@ -77,6 +78,19 @@ void run_hemisphere_route(const GroundCase& c, const GroundSetup& s) {
   const Stopwatch setup;
   curved_sem::CurvedElastic model(m, c.order, regions, region_at);
   if (s.load_part == sem::LoadPart::total && c.springs) model.set_boundary_springs();
+  // An absorbing layer inside the sphere, a thickness in m: a sponge (the box's mass-proportional damping; the
+  // perfectly matched layer is the box's only). "auto" and "none": the dashpots alone. A sponge that fits between
+  // the receivers and the sphere is thin for its damping and reflects: on the road-less case at 25 Hz a 12 m sponge
+  // of round trip 0.1 took the worst L2 error against the layered reference from 30 % to 64 %.
+  double r_far = 0;
+  for (double d : s.distances_m) r_far = std::max(r_far, std::hypot(d, c.receiver_x));
+  const double layer_m = ground::absorbing_layer_thickness(c.absorbing_layer, "--absorbing-layer-m", 0.0);
+  require(layer_m < m.spec.radius_m - r_far + 1e-9, "--absorbing-layer-m",
+          fmt::format("{:g} m reaches the farthest receiver ({:g} m from the centre, the sphere at {:g} m)", layer_m, r_far,
+                      m.spec.radius_m));
+  sem::AbsorbingLayer sponge;
+  sponge.thickness_m = layer_m, sponge.round_trip_amplitude = c.absorbing_amplitude.value_or(kSpongeAmplitude);
+  if (layer_m > 0) model.add_absorbing_layer(sponge);
   // The loads: the box's tyre patches and their consistent nodal forces on a one-element box over the core's
   // top grid (the same GLL points in x and y), each top node then mapped to the mesh's node at the top.
   sem::BoxGrid g;
@@ -150,9 +164,11 @@ void run_hemisphere_route(const GroundCase& c, const GroundSetup& s) {
               sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), s.t0_s, s.t0_s + s.duration_s, s.x_lo_m,
               s.x_hi_m, file.c_str(), m.spec.radius_m, 2 * m.spec.core_x_m, 2 * m.spec.core_m, m.spec.core_m);
   std::printf("model: order %d, %zu curved elements, %zu nodes, %zu DOF; dt = %.4g s (stable %.4g s), %zu steps, "
-              "%d road substeps; dashpots%s on the sphere\n",
+              "%d road substeps; dashpots%s on the sphere, %s\n",
               c.order, model.n_elements(), model.mesh().nodes.size(), model.n_dofs(), dt, stepper.stable_dt(), n_steps,
-              stepper.substeps(), model.spring_blocks().empty() ? "" : " and springs");
+              stepper.substeps(), model.spring_blocks().empty() ? "" : " and springs",
+              layer_m > 0 ? fmt::format("a sponge of {:.3g} m inside it (round trip {:g})", layer_m, sponge.round_trip_amplitude).c_str()
+                          : "no absorbing layer");
   std::printf("%s\n", format_estimate(report.estimate).c_str());
   std::fflush(stdout);
   ground::ReceiverRecorder recorder(std::move(located));
@@ -196,7 +212,7 @@ void run_hemisphere_route(const GroundCase& c, const GroundSetup& s) {
   j["method"] = "direct", j["route"] = "hemisphere", j["mesh"] = file.string();
   j["dt_s"] = dt, j["stable_dt_s"] = stepper.stable_dt(), j["road_substeps"] = stepper.substeps();
   j["elements"] = model.n_elements(), j["nodes"] = model.mesh().nodes.size(), j["dofs"] = model.n_dofs(), j["steps"] = n_steps;
-  j["radius_m"] = m.spec.radius_m;
+  j["radius_m"] = m.spec.radius_m, j["absorbing_layer_m"] = layer_m;
   j["setup_s"] = setup_s, j["stepping_s"] = stepping_s, j["peak_memory_mb"] = peak_rss_mb();
   j["output_dt_s"] = double(blk) * dt, j["processes"] = 1;
   write_run_files(dir, c, s, report, j);

@@ -95,6 +95,7 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
   geom_.resize(ne * n3 * kGeom);
   beta_.resize(ne);
   mass_.assign(mesh_.nodes.size(), 0.0);
+  node_cs_.assign(mesh_.nodes.size(), 0.0);
   const auto material = [&](const std::array<double, 3>& x) -> const fem::Material& {
     const std::uint16_t r = region_at(x);
     if (r >= regions.size()) throw std::invalid_argument("curved spectral elements: a point has no region");
@@ -133,6 +134,7 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
             for (int j = 0; j < 3; ++j) g[3 * al + j] = I[std::size_t(al)][std::size_t(j)];
           g[9] = mat.lambda_Pa() * jw, g[10] = mat.mu_Pa() * jw;
           mass_[mesh_.element(e)[q]] += mat.rho_kg_m3 * jw;
+          node_cs_[mesh_.element(e)[q]] = mat.cs_m_s();
         }
     // Edge lengths between the corners (27-node corners at i, j, k in {0, 2}).
     const auto& h = m.elements[e];
@@ -216,6 +218,22 @@ void CurvedElastic::set_boundary_springs(double alpha_n, double alpha_t) {
     const auto& ga = sphere_ga_[k];
     for (int c = 0; c < 6; ++c)
       spring_[k][std::size_t(c)] = ((c < 3 ? alpha_t * ga[0] : 0.0) + (alpha_n - alpha_t) * ga[std::size_t(c + 1)]) / radius_m_;
+  }
+}
+
+void CurvedElastic::add_absorbing_layer(const sem::AbsorbingLayer& layer) {
+  if (!(layer.thickness_m > 0) || !(layer.thickness_m < radius_m_))
+    throw std::invalid_argument(fmt::format("absorbing layer: the thickness must lie in (0, R = {:g} m), got {:g} m",
+                                            radius_m_, layer.thickness_m));
+  layer_m_ = layer.thickness_m;
+  layer_damping_.assign(mesh_.nodes.size(), 0.0);
+  const double inner = radius_m_ - layer.thickness_m;
+  for (std::size_t i = 0; i < mesh_.nodes.size(); ++i) {
+    const auto& p = mesh_.nodes[i];
+    const double d = std::hypot(p[0], p[1], p[2]) - inner;
+    if (d <= 0) continue;
+    const double x = std::min(1.0, d / layer.thickness_m);
+    layer_damping_[i] = layer.alpha_max_per_s(node_cs_[i]) * std::pow(x, layer.power) * mass_[i];
   }
 }
 

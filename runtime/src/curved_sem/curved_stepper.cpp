@@ -121,15 +121,21 @@ void CurvedStepper::init(double tau_s) {
   const std::size_t n = model.n_dofs();
   u_.assign(n, 0.0), u_prev_ = v_ = v_prev_ = r_ = u_;
   if (decay_ > 0) w1_ = w2_ = w_ = u_;
-  inv_m_dt_.resize(n);
+  a_.assign(n, 0.0), b_.assign(n, 0.0);
   const auto& m = model.node_mass_kg();
-  for (std::size_t i = 0; i < n; ++i) inv_m_dt_[i] = model.constrained()[i] ? 0.0 : dt_ / m[i / 3];
+  const auto& layer = model.layer_damping_n_s_m();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (model.constrained()[i]) continue;  // a = b = 0 keeps v = 0
+    const double c = layer.empty() ? 0.0 : layer[i / 3], den = m[i / 3] + 0.5 * dt_ * c;
+    a_[i] = (m[i / 3] - 0.5 * dt_ * c) / den, b_[i] = dt_ / den;
+  }
   const auto& blocks = model.dashpot_blocks();
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const auto& b = blocks[k];
     Eigen::Matrix3d C;
     C << b[0], b[3], b[5], b[3], b[1], b[4], b[5], b[4], b[2];
     const std::size_t node = model.dashpot_nodes()[k];
+    if (!layer.empty()) C += layer[node] * Eigen::Matrix3d::Identity();
     Eigen::Matrix3d L = C / 2, Rm = -C / 2;
     for (int c = 0; c < 3; ++c) {
       L(c, c) += m[node] / dt_, Rm(c, c) += m[node] / dt_;
@@ -174,7 +180,7 @@ void CurvedStepper::step(const std::vector<std::pair<std::size_t, double>>& f_ex
   v_prev_ = v_;
   u_prev_ = u_;
   // Nodes without dashpots: v += dt / m r; the dashpot nodes are solved afterwards from the old velocity.
-  for (std::size_t i = 0; i < n; ++i) v_[i] += inv_m_dt_[i] * r_[i];
+  for (std::size_t i = 0; i < n; ++i) v_[i] = a_[i] * v_[i] + b_[i] * r_[i];
   const auto& nodes = model_.dashpot_nodes();
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const std::size_t d = 3 * std::size_t(nodes[k]);

@@ -18,6 +18,7 @@
 
 #include "roadvib/fem/material.hpp"
 #include "roadvib/mesh/hex_hemisphere.hpp"
+#include "roadvib/sem/elastic_box.hpp"
 #include "roadvib/sem/gll.hpp"
 
 namespace roadvib::curved_sem {
@@ -67,6 +68,14 @@ class CurvedElastic {
   /// spheres of 24 and 36 m (test_curved_sem_static_load; Liu's 1.33 and 0.67 leave it 11-23 % too soft there).
   void set_boundary_springs(double alpha_n = 2.0, double alpha_t = 1.0);
   const std::vector<std::array<double, 6>>& spring_blocks() const { return spring_; }
+  /// An absorbing layer inside the sphere (the box's sponge, sem::AbsorbingLayer): a damping force alpha(d) m v on
+  /// every node within layer.thickness_m of the sphere, d its depth into the layer, alpha(d) = alpha_max (d / L)^p,
+  /// alpha_max per node for its shear speed so that a shear wave's round trip leaves layer.round_trip_amplitude.
+  /// Diagonal, so it joins the dashpots (centred) without touching the stable step.
+  void add_absorbing_layer(const sem::AbsorbingLayer& layer);
+  /// The layer's damping per node, N s/m (empty without a layer).
+  const std::vector<double>& layer_damping_n_s_m() const { return layer_damping_; }
+  double absorbing_layer_m() const { return layer_m_; }
   bool has_damping() const { return beta_max_ > 0; }
   double beta_max_s() const { return beta_max_; }
   /// The smallest and largest element edge (between corner points), m.
@@ -97,6 +106,8 @@ class CurvedElastic {
   std::vector<std::uint32_t> dashpot_node_;
   std::vector<std::array<double, 6>> dashpot_, spring_;
   std::vector<std::array<double, 7>> sphere_ga_;  // per dashpot node: sum G A, sum G A n n^T (6)
+  std::vector<double> node_cs_, layer_damping_;    // per node: a shear speed there, the layer's damping
+  double layer_m_ = 0;
   double radius_m_ = 0;
   std::vector<std::vector<std::uint32_t>> colours_;
   double beta_max_ = 0, min_edge_ = 0, max_edge_ = 0;

@@ -2,7 +2,8 @@
 // blocks taken centred in time:
 //   (M / dt + C_b / 2) v_{n+1/2} = (M / dt - C_b / 2) v_{n-1/2} + f_n - K (u_n + beta v_{n-1/2})
 //   u_{n+1} = u_n + dt v_{n+1/2}
-// M diagonal, C_b the dashpots (a 3 x 3 block per node on the sphere, inverted once), the stiffness-proportional
+// M diagonal, C_b the dashpots (a 3 x 3 block per node on the sphere, inverted once) and an absorbing layer's
+// diagonal damping (CurvedElastic::add_absorbing_layer), the stiffness-proportional
 // damping lagged by half a step. Stable step: 2 / omega_max with omega_max^2 from power iteration on M^-1 K
 // (raised by 5 %, as the box does), reduced for the lagged damping to 2 / omega (sqrt(1 + xi^2) - xi),
 // xi = beta_max omega / 2 (fem::lagged_damping_limit_s). The centred dashpots do not lower it.
@@ -67,7 +68,7 @@ class CurvedStepper {
   const CurvedElastic& model_;
   double dt_, dt_stable_, t_ = 0, decay_ = 0;  // decay_: e of the band-limited damping (0: Kelvin-Voigt)
   std::vector<double> u_, u_prev_, v_, v_prev_, r_, w1_, w2_, w_;
-  std::vector<double> inv_m_dt_;                  // per DOF: dt / m
+  std::vector<double> a_, b_;                     // per DOF: v = a v_prev + b r (the layer's damping centred)
   // Local time stepping: substeps, the fine and substep DOFs, the elements touching a fine DOF, the work arrays.
   int p_ = 1;
   double lts_delta_ = 1, lts_alpha_ = 0;
