@@ -345,6 +345,23 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
   return out;
 }
 
+Table decimated_receivers(const ground::ReceiverRecorder& recorder, double dt_s, double output_dt_s, double t0_s) {
+  const Table full = recorder.table();
+  const auto k = output_dt_s > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(output_dt_s / dt_s))) : 1;
+  Table table;
+  for (std::size_t q = 0; q < full.columns.size(); ++q) {
+    std::vector<double> col;
+    for (std::size_t i = 0; i + k <= full.data[q].size(); i += k) {
+      double m = 0;
+      for (std::size_t j = 0; j < k; ++j) m += full.data[q][i + j];
+      col.push_back(m / double(k));
+    }
+    table.add_column(full.columns[q], col);
+  }
+  for (double& t : table.data[0]) t += t0_s;
+  return table;
+}
+
 void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, const ModelReport& report,
                      const nlohmann::json& extra) {
   {

@@ -54,6 +54,10 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
                          const sem::GroundSteps& steps, std::size_t n_records, std::size_t n_receivers,
                          std::size_t runs = 1, std::size_t n_steps = 0, const Estimate& extra = {});
 
+/// receivers.csv of a moving-load run recorded every step of dt: block means of output_dt / dt steps (rounded;
+/// output_dt 0: every step; an incomplete last block dropped), the times shifted by t0 (the force file's time).
+Table decimated_receivers(const ground::ReceiverRecorder& recorder, double dt_s, double output_dt_s, double t0_s);
+
 /// resolution.txt, case.toml and run.json (the fields both routes write, then `extra`'s) into `dir`.
 void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, const ModelReport& report,
                      const nlohmann::json& extra);

@@ -219,19 +219,8 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   std::fflush(stdout);
   auto res = sem::run_ground(model, loads, gc, std::cout, dir);
   // receivers.csv in the force file's time, decimated to output_dt by block means (centred in each block).
-  Table full = res.recorder.table();
   const auto k = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / res.dt_s))) : 1;
-  Table table;
-  for (std::size_t q = 0; q < full.columns.size(); ++q) {
-    std::vector<double> col;
-    for (std::size_t i = 0; i + k <= full.data[q].size(); i += k) {
-      double m = 0;
-      for (std::size_t j = 0; j < k; ++j) m += full.data[q][i + j];
-      col.push_back(m / double(k));
-    }
-    table.add_column(full.columns[q], col);
-  }
-  for (double& t : table.data[0]) t += t0;
+  const Table table = decimated_receivers(res.recorder, res.dt_s, c.output_dt, t0);
   // Over MPI, rank 0 writes; every rank keeps its checkpoint until rank 0's outputs are committed (a rank 0
   // that fails writing stops all ranks before the barrier, and the run can be resumed).
   const sem::Halo* halo = model.box.halo();

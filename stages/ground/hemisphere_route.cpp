@@ -194,20 +194,8 @@ void run_hemisphere_route(const GroundCase& c, const GroundSetup& s) {
   progress.finish();
   const double stepping_s = stepping.seconds();
   // receivers.csv in the force file's time, decimated to output_dt by block means, as the box's run writes it.
-  Table full = recorder.table();
   const auto blk = c.output_dt > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(c.output_dt / dt))) : 1;
-  Table table;
-  for (std::size_t q = 0; q < full.columns.size(); ++q) {
-    std::vector<double> col;
-    for (std::size_t i = 0; i + blk <= full.data[q].size(); i += blk) {
-      double mean = 0;
-      for (std::size_t j = 0; j < blk; ++j) mean += full.data[q][i + j];
-      col.push_back(mean / double(blk));
-    }
-    table.add_column(full.columns[q], col);
-  }
-  for (double& t : table.data[0]) t += s.t0_s;
-  write_csv(dir.file("receivers.csv"), table);
+  write_csv(dir.file("receivers.csv"), decimated_receivers(recorder, dt, c.output_dt, s.t0_s));
   nlohmann::json j;
   j["method"] = "direct", j["route"] = "hemisphere", j["mesh"] = file.string();
   j["dt_s"] = dt, j["stable_dt_s"] = stepper.stable_dt(), j["road_substeps"] = stepper.substeps();

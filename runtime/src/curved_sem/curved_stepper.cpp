@@ -14,19 +14,28 @@
 
 namespace roadvib::curved_sem {
 
-double max_eigenvalue(const CurvedElastic& model, int iterations) {
+namespace {
+
+/// omega_max^2 of M^-1 K over the elements of `subset`: power iteration on the symmetric S = M^-1/2 K M^-1/2 (the
+/// same spectrum), zero on the constrained DOFs.
+double subset_max_eigenvalue(const CurvedElastic& model, const std::vector<std::vector<std::uint32_t>>& subset, int iterations) {
   const std::size_t n = model.n_dofs();
   const auto& m = model.node_mass_kg();
   const auto& fixed = model.constrained();
   std::vector<double> z(n);
-  // The symmetric S = M^-1/2 K M^-1/2 (the spectrum of M^-1 K), zero on the constrained DOFs.
   const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {
     for (std::size_t i = 0; i < n; ++i) z[i] = fixed[i] ? 0.0 : x[i] / std::sqrt(m[i / 3]);
     std::fill(y.begin(), y.end(), 0.0);
-    model.subtract_internal_force(z.data(), nullptr, y.data());
+    model.subtract_internal_force(subset, z.data(), nullptr, y.data());
     for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
   };
   return fem::power_iteration_largest(fem::start_vector(n, 12345, &fixed), iterations, product);
+}
+
+}  // namespace
+
+double max_eigenvalue(const CurvedElastic& model, int iterations) {
+  return subset_max_eigenvalue(model, model.colours(), iterations);
 }
 
 double stable_step_s(const CurvedElastic& model, double lambda_max, double tau_s) {
@@ -41,19 +50,7 @@ CurvedLtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::ve
   CurvedLtsPlan plan;
   std::vector<std::uint8_t> coarse(fine.size());
   for (std::size_t e = 0; e < fine.size(); ++e) coarse[e] = !fine[e];
-  const auto subset = model.colour_subset(coarse);
-  // omega_max^2 of the coarse elements alone (the same power iteration as max_eigenvalue).
-  const std::size_t n = model.n_dofs();
-  const auto& m = model.node_mass_kg();
-  const auto& fixed = model.constrained();
-  std::vector<double> z(n);
-  const auto product = [&](const std::vector<double>& x, std::vector<double>& y) {
-    for (std::size_t i = 0; i < n; ++i) z[i] = fixed[i] ? 0.0 : x[i] / std::sqrt(m[i / 3]);
-    std::fill(y.begin(), y.end(), 0.0);
-    model.subtract_internal_force(subset, z.data(), nullptr, y.data());
-    for (std::size_t i = 0; i < n; ++i) y[i] = fixed[i] ? 0.0 : -y[i] / std::sqrt(m[i / 3]);
-  };
-  const double lambda_c = fem::power_iteration_largest(fem::start_vector(n, 12345, &fixed), 60, product);
+  const double lambda_c = subset_max_eigenvalue(model, model.colour_subset(coarse), 60);  // the coarse elements alone
   plan.coarse_stable_dt_s = stable_step_s(model, 1.05 * lambda_c, tau_s);
   plan.fine_stable_dt_s = 2 / std::sqrt(1.05 * lambda_max);
   plan.dt_s = dt_s > 0 ? dt_s : safety * plan.coarse_stable_dt_s;
@@ -61,14 +58,7 @@ CurvedLtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::ve
     throw InputError("--dt-s", fmt::format("{:.4g} s is above the stable step {:.4g} s of the soil's elements (the road's "
                                            "are substepped): give at most {:.4g} s, or 0 for 0.9 of it",
                                            plan.dt_s, plan.coarse_stable_dt_s, plan.coarse_stable_dt_s));
-  // The fine modes stay stable while dt^2 omega^2 <= 2 (1 + 1 / delta) P'(1) (the box's rule, sem/explicit_stepper.cpp).
-  const double need = plan.dt_s * plan.dt_s / (safety * safety * plan.fine_stable_dt_s * plan.fine_stable_dt_s) * 4;
-  int p = std::max(1, int(std::ceil(plan.dt_s / (safety * plan.fine_stable_dt_s) - 1e-9)));
-  for (;; ++p) {
-    const auto c = sem::lts_chebyshev(p, sem::kLtsNu);
-    if (2 * (1 + 1 / c.delta) * c.slope >= need) break;
-  }
-  plan.substeps = p;
+  plan.substeps = sem::lts_substeps(plan.dt_s, plan.fine_stable_dt_s, safety);  // the box's rule
   return plan;
 }
 

@@ -164,15 +164,18 @@ LtsPlan plan_local_time_stepping(const ElasticBox& box, const std::vector<std::u
     throw InputError("--dt-s", fmt::format("{:.4g} s is above the stable step {:.4g} s of the soil's elements (the road's "
                                            "are substepped): give at most {:.4g} s, or 0 for 0.9 of it",
                                            plan.dt_s, plan.coarse_stable_dt_s, plan.coarse_stable_dt_s));
+  plan.substeps = lts_substeps(plan.dt_s, plan.fine_stable_dt_s, safety);
+  return plan;
+}
+
+int lts_substeps(double dt_s, double fine_stable_dt_s, double safety) {
   // The fine modes stay stable while dt^2 omega^2 <= 2 (1 + 1 / delta) P'(1) (see fine_substeps); P'(1) ~ p^2.
-  const double need = plan.dt_s * plan.dt_s / (safety * safety * plan.fine_stable_dt_s * plan.fine_stable_dt_s) * 4;
-  int p = std::max(1, int(std::ceil(plan.dt_s / (safety * plan.fine_stable_dt_s) - 1e-9)));
+  const double need = dt_s * dt_s / (safety * safety * fine_stable_dt_s * fine_stable_dt_s) * 4;
+  int p = std::max(1, int(std::ceil(dt_s / (safety * fine_stable_dt_s) - 1e-9)));
   for (;; ++p) {
     const auto c = lts_chebyshev(p, kLtsNu);
-    if (2 * (1 + 1 / c.delta) * c.slope >= need) break;
+    if (2 * (1 + 1 / c.delta) * c.slope >= need) return p;
   }
-  plan.substeps = p;
-  return plan;
 }
 
 void ExplicitStepper::init_factors(double tau) {
