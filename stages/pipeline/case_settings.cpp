@@ -31,7 +31,7 @@ std::vector<Setting> make_settings() {
        "hemisphere: [ground] mesh = a folder of mesh_ground --elements hexahedral, or built into OUT/mesh at the box's "
        "element size and hemisphere_radius_m; the moving-load run)"},
       {"ground", "hemisphere_radius_m", ValueType::number, Stage::none, "",
-       "route = hemisphere without a mesh: the sphere's radius, m (36)"},
+       "route = hemisphere without a mesh: the sphere's radius, m (0: twice the farthest receiver, as mesh_ground)"},
       {"output", "dir", ValueType::text, Stage::none, "",
        "output directory (written as a whole: a finished run replaces the files of the run before it)", true}};
   stages::VehicleStageCase vc;

@@ -129,7 +129,9 @@ PipelineResult run_pipeline(const RunCase& rc, const StageDirs& dirs, const fs::
   if (ranks && c.run_vehicle) stages::ranks_barrier();
   if (c.build_mesh) {
     // route = "hemisphere" without a mesh: the mesher's hexahedral hemisphere of this case first.
-    std::printf("mesh_ground --elements hexahedral: R = %g m -> %s\n", c.hemisphere_radius_m, c.ground.mesh.c_str());
+    std::printf("mesh_ground --elements hexahedral (R = %s) -> %s\n",
+                c.hemisphere_radius_m > 0 ? fmt::format("{:g} m", c.hemisphere_radius_m).c_str() : "twice the farthest receiver",
+                c.ground.mesh.c_str());
     std::fflush(stdout);
     try {
       build_hemisphere_mesh(c.ground, c.hemisphere_radius_m, c.ground.mesh);

@@ -134,6 +134,9 @@ mesh::HexHemisphereSpec hemisphere_spec(const stages::GroundCase& g, double radi
   ms.road_layer_thickness_m.clear(), ms.road_layer_names.clear();
   for (const auto& l : g.road) ms.road_layer_thickness_m.push_back(l.thickness_m), ms.road_layer_names.push_back(l.name);
   ms.road_width_m = g.road_width, ms.road_axis_y_m = g.road_axis;
+  double far = 0;
+  for (double d : stages::parse_distances(g.receivers, "--receivers-m")) far = std::max(far, std::abs(d));
+  ms.receiver_max_distance_m = std::max(far, 1.0);  // radius 0: twice this
   const double size = g.size > 0 ? g.size : g.order * g.soil.front().shear_speed() / g.fmax / g.ppw;  // the box's
   mesh::HexHemisphereSpec spec;
   try {

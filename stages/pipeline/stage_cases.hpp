@@ -36,7 +36,7 @@ struct StageCases {
   /// route = "hemisphere" without [ground] mesh: the hexahedral hemisphere is built into ground.mesh first, of
   /// this radius (build_hemisphere_mesh).
   bool build_mesh = false;
-  double hemisphere_radius_m = 36;
+  double hemisphere_radius_m = 0;  ///< 0: twice the farthest receiver (mesh_ground's default)
   Schema& schema(Stage s);
   const Schema& schema(Stage s) const { return const_cast<StageCases*>(this)->schema(s); }
 };
@@ -51,7 +51,7 @@ std::filesystem::path case_relative_path(const RunCase& rc, const std::string& i
 std::unique_ptr<StageCases> stage_cases(const RunCase& rc, const StageDirs& dirs);
 
 /// The hexahedral hemisphere of the ground case (its soil interfaces and road; elements of the box's size at its
-/// f_max, order and points per wavelength) of radius R, written to DIR/hex_mesh.json (mesh_ground --elements
+/// f_max, order and points per wavelength) of radius R (0: twice the farthest receiver), written to DIR/hex_mesh.json (mesh_ground --elements
 /// hexahedral writes the same). InputError("ground.hemisphere_radius_m") for a radius the road's core does not fit.
 void build_hemisphere_mesh(const stages::GroundCase& g, double radius_m, const std::filesystem::path& dir);
 /// The same checks without building (check_case calls it before any stage runs).
