@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   std::optional<double> receiver_max;
   bool no_road = false, quiet = false;
   std::string elements = "tetrahedral";
-  double hex_size = 2.2, hex_radius = 0;
+  double hex_size = 2.2, hex_radius = 0, hex_core_depth = 0;
   return stage_main(
       "mesh_ground",
       "mesh_ground: the layered soil hemisphere (CGAL tetrahedra, prism shell with infinite-element ring)\n"
@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
         app.add_option("--hex-size-m", hex_size, "hexahedral: element edge in the core, m (2.2: order 5, 6 GLL intervals per "
                        "shear wavelength of 130 m/s at 50 Hz)");
         app.add_option("--hex-radius-m", hex_radius, "hexahedral: radius of the sphere, m (0: twice --receiver-max-distance-m)");
+        app.add_option("--hex-core-depth-m", hex_core_depth, "hexahedral: depth of the rectilinear core, m (0: its half-width)");
       },
       [&] {
         if (receiver_max) spec.receiver_max_distance_m = *receiver_max;
@@ -64,9 +65,11 @@ int main(int argc, char** argv) {
           require(hex_radius >= 0, "--hex-radius-m", "must be >= 0 (0: twice the farthest receiver)");
           mesh::HexHemisphereSpec hs;
           try {
-            hs = mesh::resolved(mesh::hex_spec_from(resolved, hex_radius, hex_size));
+            hs = mesh::hex_spec_from(resolved, hex_radius, hex_size);
+            hs.core_depth_m = hex_core_depth;
+            hs = mesh::resolved(hs);
           } catch (const std::invalid_argument& e) {
-            throw InputError("--hex-radius-m/--hex-size-m", e.what());
+            throw InputError("--hex-radius-m/--hex-size-m/--hex-core-depth-m", e.what());
           }
           std::fprintf(stderr, "mesh_ground: the case uses representative data (validation case), not the measured site\n");
           const Stopwatch clock;

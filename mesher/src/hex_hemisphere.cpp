@@ -47,9 +47,16 @@ HexHemisphereSpec resolved(const HexHemisphereSpec& in) {
   if (!(s.radius_m > 0) || !std::isfinite(s.radius_m)) fail("the radius must be positive, got " + std::to_string(s.radius_m) + " m");
   if (s.core_m == 0) s.core_m = s.radius_m / 2.5;
   if (s.core_x_m == 0) s.core_x_m = s.core_m;
-  const double corner = std::sqrt(s.core_x_m * s.core_x_m + 2 * s.core_m * s.core_m);
+  if (s.core_depth_m == 0) s.core_depth_m = s.core_m;
+  const double corner = std::sqrt(s.core_x_m * s.core_x_m + s.core_m * s.core_m + s.core_depth_m * s.core_depth_m);
+  if (!(s.core_depth_m > 0) || s.core_depth_m < s.size_m)
+    fail("the core's depth must be at least the element size, got " + std::to_string(s.core_depth_m) + " m");
+  for (double z : s.z_breaks_m)
+    if (z < -s.core_depth_m && s.core_depth_m < s.core_m)
+      fail("a layer interface (z = " + std::to_string(z) + " m) lies below a core shallower than wide (" +
+           std::to_string(s.core_depth_m) + " m deep): deepen the core");
   if (!(s.core_m > 0) || !(s.core_x_m > 0) || !(corner < 0.95 * s.radius_m))
-    fail("the core's corner must lie inside the sphere: sqrt(b^2 + 2 a^2) < 0.95 R, got a = " + std::to_string(s.core_m) +
+    fail("the core's corner must lie inside the sphere: sqrt(b^2 + a^2 + c^2) < 0.95 R, got a = " + std::to_string(s.core_m) +
          " m, b = " + std::to_string(s.core_x_m) + " m for R = " + std::to_string(s.radius_m) + " m");
   if (!(s.size_m > 0) || s.size_m > s.core_m) fail("the element size must lie in (0, a], got " + std::to_string(s.size_m) + " m");
   if (s.radial_size_m == 0) s.radial_size_m = s.size_m;
@@ -77,10 +84,10 @@ HexHemisphere build_hex_hemisphere(const HexHemisphereSpec& in) {
   HexHemisphere m;
   m.spec = resolved(in);
   const auto& s = m.spec;
-  const double a = s.core_m, b = s.core_x_m, R = s.radius_m;
+  const double a = s.core_m, b = s.core_x_m, cd = s.core_depth_m, R = s.radius_m;
   std::vector<double> zb;
   for (double z : s.z_breaks_m)
-    if (z > -a) zb.push_back(z);
+    if (z > -cd) zb.push_back(z);
   std::vector<double> xb = s.x_breaks_m, yb = s.y_breaks_m;
   if (m.has_road()) {
     xb.push_back(-0.5 * s.road_length_m), xb.push_back(0.5 * s.road_length_m);
@@ -88,7 +95,7 @@ HexHemisphere build_hex_hemisphere(const HexHemisphereSpec& in) {
   }
   m.core_x_m = edges(s.quarter ? 0.0 : -b, b, s.size_m, xb);
   m.core_y_m = edges(s.quarter ? 0.0 : -a, a, s.size_m, yb);
-  m.core_z_m = edges(-a, 0.0, s.size_m, zb);
+  m.core_z_m = edges(-cd, 0.0, s.size_m, zb);
   m.n_radial = static_cast<std::size_t>(std::max(1.0, std::ceil((R - a) / s.radial_size_m - 1e-9)));
   PointIndex index(1e-9 * R);
   // One structured block: node (i, j, k) of the block's (2 n + 1)^3 lattice at map(u[i], v[j], w[k]); keep(ei,
@@ -129,11 +136,11 @@ HexHemisphere build_hex_hemisphere(const HexHemisphereSpec& in) {
   // every interface stays an element face in the side blocks), then blends linearly in z to the radial
   // projection's R / |p| at the core's bottom, where the bottom block's radial rays take over.
   const double d = zb.empty() ? 0.0 : -*std::min_element(zb.begin(), zb.end());
-  const auto ray = [R, a, d](const P3& p, double tt) {
+  const auto ray = [R, cd, d](const P3& p, double tt) {
     const double r = std::hypot(p[0], p[1], p[2]);
     P3 sp{R * p[0] / r, R * p[1] / r, R * p[2] / r};
-    if (d > 0 && p[2] > -a * (1 - 1e-12)) {
-      const double w = p[2] >= -d ? 0.0 : (-d - p[2]) / (a - d);
+    if (d > 0 && p[2] > -cd * (1 - 1e-12)) {
+      const double w = p[2] >= -d ? 0.0 : (-d - p[2]) / (cd - d);
       const double z = p[2] * ((1 - w) + w * R / r);
       const double rh = std::hypot(p[0], p[1]), sh = std::sqrt(R * R - z * z);
       sp = {sh * p[0] / rh, sh * p[1] / rh, z};
@@ -142,7 +149,7 @@ HexHemisphere build_hex_hemisphere(const HexHemisphereSpec& in) {
   };
   add_block(1, cy, cz, ct, [&](double y, double z, double tt) { return ray({b, y, z}, tt); }, true, all);
   add_block(2, cx, cz, ct, [&](double x, double z, double tt) { return ray({x, a, z}, tt); }, true, all);
-  add_block(3, cx, cy, ct, [&](double x, double y, double tt) { return ray({x, y, -a}, tt); }, true, all);
+  add_block(3, cx, cy, ct, [&](double x, double y, double tt) { return ray({x, y, -cd}, tt); }, true, all);
   if (!s.quarter) {
     add_block(4, cy, cz, ct, [&](double y, double z, double tt) { return ray({-b, y, z}, tt); }, true, all);
     add_block(5, cx, cz, ct, [&](double x, double z, double tt) { return ray({x, -a, z}, tt); }, true, all);
@@ -191,7 +198,9 @@ HexHemisphereSpec hex_spec_from(const GroundMeshSpec& g, double radius_m, double
     s.y_breaks_m = {0.0};  // the truck's axis
   }
   s.core_m = a;
-  s.core_x_m = std::max(a, g.road ? 0.5 * g.road_length_m : 0.0);
+  // The core's ends along x at the road's ends when those are within half an element of a: no sliver elements.
+  const double half_road = g.road ? 0.5 * g.road_length_m : 0.0;
+  s.core_x_m = half_road > a - 0.5 * size_m ? half_road : a;
   return s;
 }
 

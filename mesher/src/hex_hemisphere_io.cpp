@@ -13,7 +13,7 @@ namespace {
 constexpr const char* kFormat = "roadvib hexahedral hemisphere 1";
 
 nlohmann::json spec_json(const HexHemisphereSpec& s) {
-  return {{"radius_m", s.radius_m},         {"core_m", s.core_m},         {"core_x_m", s.core_x_m},
+  return {{"radius_m", s.radius_m},         {"core_m", s.core_m},         {"core_x_m", s.core_x_m}, {"core_depth_m", s.core_depth_m},
           {"size_m", s.size_m},             {"radial_size_m", s.radial_size_m}, {"quarter", s.quarter},
           {"z_breaks_m", s.z_breaks_m},     {"x_breaks_m", s.x_breaks_m}, {"y_breaks_m", s.y_breaks_m},
           {"road_z_m", s.road_z_m},         {"road_width_m", s.road_width_m}, {"road_axis_y_m", s.road_axis_y_m},
@@ -59,6 +59,7 @@ HexHemisphere read_hex_json(const std::filesystem::path& path) {
     const auto& s = j.at("spec");
     auto& p = m.spec;
     p.radius_m = s.at("radius_m"), p.core_m = s.at("core_m"), p.core_x_m = s.at("core_x_m"), p.size_m = s.at("size_m");
+    p.core_depth_m = s.value("core_depth_m", p.core_m);
     p.radial_size_m = s.at("radial_size_m"), p.quarter = s.at("quarter");
     p.z_breaks_m = s.at("z_breaks_m").get<std::vector<double>>(), p.x_breaks_m = s.at("x_breaks_m").get<std::vector<double>>();
     p.y_breaks_m = s.at("y_breaks_m").get<std::vector<double>>(), p.road_z_m = s.at("road_z_m").get<std::vector<double>>();

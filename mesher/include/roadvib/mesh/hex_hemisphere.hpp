@@ -20,6 +20,9 @@ struct HexHemisphereSpec {
   double radius_m = 36;      ///< R: the sphere, where the absorbing faces lie
   double core_m = 0;         ///< a: the core's half-width along y and its depth; 0 -> R / 2.5
   double core_x_m = 0;       ///< the core's half-length along x (the road's direction); 0 -> a
+  /// The core's depth c; 0 -> a. A shallower core (the layers' interfaces must lie inside it) lengthens the rays
+  /// from its bottom corners, the shortest of the blocks, whose elements set the explicit step.
+  double core_depth_m = 0;
   double size_m = 2;         ///< element edge in the core
   double radial_size_m = 0;  ///< element length along the rays at the core's face centres; 0 -> size_m
   bool quarter = true;       ///< x, y >= 0 only (the planes x = 0 and y = 0 are symmetry planes)
