@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   std::string out = "/tmp/roadvib_bench_ground";
   double fmax = 50, duration = 0, speed = 30;
   bool no_lts = false, scaling = false, hemisphere = false;
-  double hemisphere_radius = 36;
+  double hemisphere_radius = 36, hemisphere_road = 40;
   app.add_option("--out", out, "work directory (overwritten)");
   app.add_option("--fmax-hz", fmax, "resolution target, Hz (50)");
   app.add_option("--speed-kmh", speed, "truck speed, km/h (30)");
@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   app.add_flag("--hemisphere", hemisphere,
                "then the same forces on the hexahedral hemisphere (ground_response --mesh; elements of the box's size)");
   app.add_option("--hemisphere-radius-m", hemisphere_radius, "the hemisphere's radius, m (36)");
+  app.add_option("--hemisphere-road-length-m", hemisphere_road, "the hemisphere's road length, m (40, the paper's)");
   CLI11_PARSE(app, argc, argv);
 
   const bench::BenchStages work(out);
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i + 1 < gc.soil.size(); ++i) ms.layer_depths_m.push_back(depth += gc.soil[i].thickness_m);
     ms.road_layer_thickness_m.clear();
     for (const auto& l : gc.road) ms.road_layer_thickness_m.push_back(l.thickness_m);
-    ms.road_width_m = gc.road_width, ms.road_axis_y_m = gc.road_axis;
+    ms.road_width_m = gc.road_width, ms.road_axis_y_m = gc.road_axis, ms.road_length_m = hemisphere_road;
     const double size = gc.size > 0 ? gc.size : gc.order * gc.soil.front().shear_speed() / fmax / gc.ppw;  // the box's
     const auto spec = mesh::resolved(mesh::hex_spec_from(mesh::resolved(ms), hemisphere_radius, size));
     const auto hm = mesh::build_hex_hemisphere(spec);
