@@ -40,6 +40,22 @@ void array(std::ofstream& f, const char* type, const char* name, int ncomp, cons
   f << base64(buf.data(), buf.size()) << "\n        </DataArray>\n";
 }
 
+/// The grid's preamble, points and cells, up to the opening of its CellData (scalars `cell_scalars`).
+void grid_head(std::ofstream& f, std::size_t n_points, const std::vector<double>& xyz, const std::vector<std::int64_t>& conn,
+               const std::vector<std::int64_t>& offsets, const std::vector<std::uint8_t>& types, const char* cell_scalars) {
+  f << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+    << "  <UnstructuredGrid>\n"
+    << "    <Piece NumberOfPoints=\"" << n_points << "\" NumberOfCells=\"" << types.size() << "\">\n"
+    << "      <Points>\n";
+  array(f, "Float64", "coordinates_m", 3, xyz);
+  f << "      </Points>\n      <Cells>\n";
+  array(f, "Int64", "connectivity", 1, conn);
+  array(f, "Int64", "offsets", 1, offsets);
+  array(f, "UInt8", "types", 1, types);
+  f << "      </Cells>\n      <CellData Scalars=\"" << cell_scalars << "\">\n";
+}
+
 }  // namespace
 
 void write_vtu(const std::filesystem::path& path, const GroundMesh& m) {
@@ -70,17 +86,7 @@ void write_vtu(const std::filesystem::path& path, const GroundMesh& m) {
   for (const auto& t : m.ties) tied[t.node] = 1;
   std::vector<std::int32_t> vtk_type(types.begin(), types.end());
 
-  f << "<?xml version=\"1.0\"?>\n"
-    << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-    << "  <UnstructuredGrid>\n"
-    << "    <Piece NumberOfPoints=\"" << m.nodes.size() << "\" NumberOfCells=\"" << types.size() << "\">\n"
-    << "      <Points>\n";
-  array(f, "Float64", "coordinates_m", 3, xyz);
-  f << "      </Points>\n      <Cells>\n";
-  array(f, "Int64", "connectivity", 1, conn);
-  array(f, "Int64", "offsets", 1, offsets);
-  array(f, "UInt8", "types", 1, types);
-  f << "      </Cells>\n      <CellData Scalars=\"region_id\">\n";
+  grid_head(f, m.nodes.size(), xyz, conn, offsets, types, "region_id");
   array(f, "Int32", "vtk_cell_type", 1, vtk_type);
   array(f, "Int32", "region_id", 1, region);
   array(f, "Int32", "part_id", 1, part);
@@ -109,17 +115,7 @@ void write_hex_vtu(const std::filesystem::path& path, const HexHemisphere& m) {
     for (int i : vtk) conn.push_back(static_cast<std::int64_t>(h[std::size_t(i)]));
     offsets.push_back(static_cast<std::int64_t>(conn.size()));
   }
-  f << "<?xml version=\"1.0\"?>\n"
-    << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-    << "  <UnstructuredGrid>\n"
-    << "    <Piece NumberOfPoints=\"" << m.nodes.size() << "\" NumberOfCells=\"" << types.size() << "\">\n"
-    << "      <Points>\n";
-  array(f, "Float64", "coordinates_m", 3, xyz);
-  f << "      </Points>\n      <Cells>\n";
-  array(f, "Int64", "connectivity", 1, conn);
-  array(f, "Int64", "offsets", 1, offsets);
-  array(f, "UInt8", "types", 1, types);
-  f << "      </Cells>\n      <CellData Scalars=\"block\">\n";
+  grid_head(f, m.nodes.size(), xyz, conn, offsets, types, "block");
   array(f, "Int32", "block", 1, block);
   array(f, "Int32", "on_sphere", 1, sphere);
   f << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";

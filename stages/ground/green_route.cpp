@@ -215,8 +215,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
 
   OutputDir dir(c.out);
   dir.keep(c.forces, "--forces");
-  std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
-              "shared/reference/validation-case.md unless set (not measured)\n");
+  print_representative_data_notice();
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; Green's functions of %zu "
               "track%s in %zu entr%s (cache %s): impulse box x %.1f..%.1f, y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
               sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), s.t0_s, s.t0_s + s.duration_s, s.x_lo_m,

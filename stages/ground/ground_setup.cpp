@@ -345,6 +345,11 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
   return out;
 }
 
+void print_representative_data_notice() {
+  std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
+              "shared/reference/validation-case.md unless set (not measured)\n");
+}
+
 Table decimated_receivers(const ground::ReceiverRecorder& recorder, double dt_s, double output_dt_s, double t0_s) {
   const Table full = recorder.table();
   const auto k = output_dt_s > 0 ? std::max<std::size_t>(1, std::size_t(std::lround(output_dt_s / dt_s))) : 1;

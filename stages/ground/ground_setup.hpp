@@ -58,6 +58,9 @@ ModelReport report_model(const GroundCase& c, const GroundSetup& s, const sem::G
 /// output_dt 0: every step; an incomplete last block dropped), the times shifted by t0 (the force file's time).
 Table decimated_receivers(const ground::ReceiverRecorder& recorder, double dt_s, double output_dt_s, double t0_s);
 
+/// The line every route prints before its run: the soil, road, patch and track are representative data.
+void print_representative_data_notice();
+
 /// resolution.txt, case.toml and run.json (the fields both routes write, then `extra`'s) into `dir`.
 void write_run_files(OutputDir& dir, const GroundCase& c, const GroundSetup& s, const ModelReport& report,
                      const nlohmann::json& extra);

@@ -196,8 +196,7 @@ void run_direct_route(const GroundCase& c, const GroundSetup& s, const std::file
   if (writer) dir_store.emplace(c.out);
   OutputDir* dir = writer ? &*dir_store : nullptr;
   if (dir) dir->keep(c.forces, "--forces");
-  std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
-              "shared/reference/validation-case.md unless set (not measured)\n");
+  print_representative_data_notice();
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; box x %.1f..%.1f, "
               "y %.1f..%.1f, depth %.1f m, absorbing layer %.1f m\n",
               sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), t0, t0 + dur, s.x_lo_m, s.x_hi_m,

@@ -157,8 +157,7 @@ void run_hemisphere_route(const GroundCase& c, const GroundSetup& s) {
   for (const auto& l : report.resolution) std::printf("%s\n", l.c_str());
   OutputDir dir(c.out);
   dir.keep(c.forces, "--forces");
-  std::printf("ground_response: soil, road, tyre patch and track are the REPRESENTATIVE data of "
-              "shared/reference/validation-case.md unless set (not measured)\n");
+  print_representative_data_notice();
   std::printf("loads: %s force of %s from %s, t = %.3f..%.3f s, load path x = %.2f..%.2f m; hexahedral hemisphere %s: "
               "R = %g m, core %g x %g x %g m\n",
               sem::to_string(s.load_part), s.wheels.c_str(), c.forces.c_str(), s.t0_s, s.t0_s + s.duration_s, s.x_lo_m,
