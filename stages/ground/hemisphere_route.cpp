@@ -129,7 +129,7 @@ void run_hemisphere_route(const GroundCase& c, const GroundSetup& s) {
   std::vector<std::uint8_t> fine(model.n_elements(), 0);
   for (std::size_t e = 0; e < fine.size(); ++e) fine[e] = m.block[e] == 6;
   const bool lts = c.lts && m.has_road();
-  const auto plan = lts ? curved_sem::plan_local_time_stepping(model, fine, 0.9, c.dt, lambda, tau) : curved_sem::CurvedLtsPlan{};
+  const auto plan = lts ? curved_sem::plan_local_time_stepping(model, fine, 0.9, c.dt, lambda, tau) : sem::LtsPlan{};
   const double dt = lts ? plan.dt_s : c.dt > 0 ? c.dt : 0.9 * curved_sem::stable_step_s(model, 1.05 * lambda, tau);
   curved_sem::CurvedStepper stepper = lts ? curved_sem::CurvedStepper(model, dt, tau, fine, plan.substeps)
                                           : curved_sem::CurvedStepper(model, dt, lambda, tau);

@@ -38,6 +38,12 @@ M3 inverse3(const M3& J, double det) {
 
 constexpr std::size_t kGeom = 11;  // per point: dxi_alpha/dx_j (alpha-major), lambda w |J|, mu w |J|
 
+/// p moved by 1e-6 of its distance towards `centre`: a point on an element face that is a layer interface then
+/// takes the material of this element's side.
+std::array<double, 3> towards(const std::array<double, 3>& p, const std::array<double, 3>& centre) {
+  return {p[0] + 1e-6 * (centre[0] - p[0]), p[1] + 1e-6 * (centre[1] - p[1]), p[2] + 1e-6 * (centre[2] - p[2])};
+}
+
 }  // namespace
 
 void quadratic_map(const mesh::HexHemisphere& m, std::size_t element, const std::array<double, 3>& xi,
@@ -108,12 +114,6 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
     quadratic_map(m, e, {0, 0, 0}, x, J);
     const std::array<double, 3> centre = x;
     beta_[e] = material(x).beta_s;
-    // A point on an element face that is a layer interface takes the material of this element's side: it is
-    // looked up a little way towards the element's centre.
-    const auto inside = [&centre](const std::array<double, 3>& p) {
-      return std::array<double, 3>{p[0] + 1e-6 * (centre[0] - p[0]), p[1] + 1e-6 * (centre[1] - p[1]),
-                                   p[2] + 1e-6 * (centre[2] - p[2])};
-    };
     beta_max_ = std::max(beta_max_, beta_[e]);
     double sign = 0;
     for (std::size_t c = 0; c < n; ++c)
@@ -128,7 +128,7 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
                                                     "GLL point (det J = {:g})", e, det));
           const M3 I = inverse3(J, det);
           const double jw = std::abs(det) * gl.w[a] * gl.w[b] * gl.w[c];
-          const auto& mat = material(inside(x));
+          const auto& mat = material(towards(x, centre));
           double* g = geom_.data() + (e * n3 + q) * kGeom;
           for (int al = 0; al < 3; ++al)
             for (int j = 0; j < 3; ++j) g[3 * al + j] = I[std::size_t(al)][std::size_t(j)];
@@ -163,6 +163,8 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
   std::unordered_map<std::uint32_t, std::size_t> slot;
   for (std::size_t e = 0; e < ne; ++e) {
     if (!dashpots || !m.on_sphere[e]) continue;
+    std::array<double, 3> centre;
+    quadratic_map(m, e, {0, 0, 0}, centre, J);
     for (std::size_t b = 0; b < n; ++b)
       for (std::size_t a = 0; a < n; ++a) {
         quadratic_map(m, e, {gl.x[a], gl.x[b], 1.0}, x, J);
@@ -171,11 +173,7 @@ CurvedElastic::CurvedElastic(const mesh::HexHemisphere& m, int order, std::vecto
         const double len = std::hypot(nv[0], nv[1], nv[2]);
         for (double& c : nv) c /= len;
         const double area = len * gl.w[a] * gl.w[b];
-        std::array<double, 3> centre, xc;
-        std::array<std::array<double, 3>, 3> Jc;
-        quadratic_map(m, e, {0, 0, 0}, centre, Jc);
-        for (int k = 0; k < 3; ++k) xc[std::size_t(k)] = x[std::size_t(k)] + 1e-6 * (centre[std::size_t(k)] - x[std::size_t(k)]);
-        const auto& mat = material(xc);
+        const auto& mat = material(towards(x, centre));
         const double cp = mat.rho_kg_m3 * mat.cp_m_s() * area, cs = mat.rho_kg_m3 * mat.cs_m_s() * area;
         const std::uint32_t node = mesh_.element(e)[a + n * (b + n * (n - 1))];
         auto [it, fresh] = slot.try_emplace(node, dashpot_.size());
@@ -225,7 +223,6 @@ void CurvedElastic::add_absorbing_layer(const sem::AbsorbingLayer& layer) {
   if (!(layer.thickness_m > 0) || !(layer.thickness_m < radius_m_))
     throw std::invalid_argument(fmt::format("absorbing layer: the thickness must lie in (0, R = {:g} m), got {:g} m",
                                             radius_m_, layer.thickness_m));
-  layer_m_ = layer.thickness_m;
   layer_damping_.assign(mesh_.nodes.size(), 0.0);
   const double inner = radius_m_ - layer.thickness_m;
   for (std::size_t i = 0; i < mesh_.nodes.size(); ++i) {

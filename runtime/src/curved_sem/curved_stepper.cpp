@@ -45,20 +45,13 @@ double stable_step_s(const CurvedElastic& model, double lambda_max, double tau_s
   return fem::lagged_damping_limit_s(w, model.beta_max_s() * w / 2);
 }
 
-CurvedLtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::vector<std::uint8_t>& fine, double safety,
-                                       double dt_s, double lambda_max, double tau_s) {
-  CurvedLtsPlan plan;
+sem::LtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::vector<std::uint8_t>& fine, double safety,
+                                      double dt_s, double lambda_max, double tau_s) {
   std::vector<std::uint8_t> coarse(fine.size());
   for (std::size_t e = 0; e < fine.size(); ++e) coarse[e] = !fine[e];
   const double lambda_c = subset_max_eigenvalue(model, model.colour_subset(coarse), 60);  // the coarse elements alone
-  plan.coarse_stable_dt_s = stable_step_s(model, 1.05 * lambda_c, tau_s);
-  plan.fine_stable_dt_s = 2 / std::sqrt(1.05 * lambda_max);
-  plan.dt_s = dt_s > 0 ? dt_s : safety * plan.coarse_stable_dt_s;
-  if (plan.dt_s > plan.coarse_stable_dt_s)
-    throw InputError("--dt-s", fmt::format("{:.4g} s is above the stable step {:.4g} s of the soil's elements (the road's "
-                                           "are substepped): give at most {:.4g} s, or 0 for 0.9 of it",
-                                           plan.dt_s, plan.coarse_stable_dt_s, plan.coarse_stable_dt_s));
-  plan.substeps = sem::lts_substeps(plan.dt_s, plan.fine_stable_dt_s, safety);  // the box's rule
+  auto plan = sem::lts_plan(stable_step_s(model, 1.05 * lambda_c, tau_s), 2 / std::sqrt(1.05 * lambda_max), safety, dt_s);
+  for (auto f : fine) plan.n_fine_elements += f;
   return plan;
 }
 

@@ -150,13 +150,19 @@ LtsChebyshev lts_chebyshev(int p, double nu) {
 
 LtsPlan plan_local_time_stepping(const ElasticBox& box, const std::vector<std::uint8_t>& fine, double safety, double dt_s,
                                  double lambda_max, double tau) {
-  LtsPlan plan;
+  std::size_t n_fine = 0;
   std::vector<std::uint8_t> coarse(fine.size());
-  for (std::size_t e = 0; e < fine.size(); ++e) coarse[e] = !fine[e], plan.n_fine_elements += fine[e] && !box.is_void(e);
+  for (std::size_t e = 0; e < fine.size(); ++e) coarse[e] = !fine[e], n_fine += fine[e] && !box.is_void(e);
   if (!(lambda_max > 0)) lambda_max = max_eigenvalue(box);
   const double lambda_c = max_eigenvalue(box, box.element_set(coarse));
-  plan.coarse_stable_dt_s = stable_step_s(box, 1.05 * lambda_c, tau);
-  plan.fine_stable_dt_s = 2 / std::sqrt(1.05 * lambda_max);
+  LtsPlan plan = lts_plan(stable_step_s(box, 1.05 * lambda_c, tau), 2 / std::sqrt(1.05 * lambda_max), safety, dt_s);
+  plan.n_fine_elements = n_fine;
+  return plan;
+}
+
+LtsPlan lts_plan(double coarse_stable_dt_s, double fine_stable_dt_s, double safety, double dt_s) {
+  LtsPlan plan;
+  plan.coarse_stable_dt_s = coarse_stable_dt_s, plan.fine_stable_dt_s = fine_stable_dt_s;
   plan.dt_s = dt_s > 0 ? dt_s : safety * plan.coarse_stable_dt_s;
   // A step above the coarse elements' own limit is unstable whatever the substeps: refused before they are
   // counted (a step of seconds would ask for tens of thousands of them).

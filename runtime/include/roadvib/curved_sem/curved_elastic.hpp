@@ -75,7 +75,6 @@ class CurvedElastic {
   void add_absorbing_layer(const sem::AbsorbingLayer& layer);
   /// The layer's damping per node, N s/m (empty without a layer).
   const std::vector<double>& layer_damping_n_s_m() const { return layer_damping_; }
-  double absorbing_layer_m() const { return layer_m_; }
   bool has_damping() const { return beta_max_ > 0; }
   double beta_max_s() const { return beta_max_; }
   /// The smallest and largest element edge (between corner points), m.
@@ -107,7 +106,6 @@ class CurvedElastic {
   std::vector<std::array<double, 6>> dashpot_, spring_;
   std::vector<std::array<double, 7>> sphere_ga_;  // per dashpot node: sum G A, sum G A n n^T (6)
   std::vector<double> node_cs_, layer_damping_;    // per node: a shear speed there, the layer's damping
-  double layer_m_ = 0;
   double radius_m_ = 0;
   std::vector<std::vector<std::uint32_t>> colours_;
   double beta_max_ = 0, min_edge_ = 0, max_edge_ = 0;

@@ -24,6 +24,7 @@
 
 #include "roadvib/curved_sem/curved_elastic.hpp"
 #include "roadvib/ground/receivers.hpp"
+#include "roadvib/sem/explicit_stepper.hpp"
 
 namespace roadvib::curved_sem {
 
@@ -32,14 +33,10 @@ double max_eigenvalue(const CurvedElastic& model, int iterations = 60);
 /// The stable step for omega_max^2 = lambda_max (tau > 0: band-limited damping).
 double stable_step_s(const CurvedElastic& model, double lambda_max, double tau_s = 0);
 
-/// The local time stepping of a model: the step (safety times the coarse elements' stable step, or dt_s > 0) and
-/// the substeps of the fine elements.
-struct CurvedLtsPlan {
-  double dt_s = 0, coarse_stable_dt_s = 0, fine_stable_dt_s = 0;
-  int substeps = 1;
-};
-/// InputError("--dt-s") for a dt_s above the coarse elements' stable step.
-CurvedLtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::vector<std::uint8_t>& fine, double safety,
+/// The local time stepping of a model (the box's sem::lts_plan on this model's stable limits): the step (safety
+/// times the coarse elements' stable step, or dt_s > 0) and the substeps of the fine elements; InputError("--dt-s")
+/// for a dt_s above the coarse elements' stable step.
+sem::LtsPlan plan_local_time_stepping(const CurvedElastic& model, const std::vector<std::uint8_t>& fine, double safety,
                                        double dt_s, double lambda_max, double tau_s);
 
 class CurvedStepper {

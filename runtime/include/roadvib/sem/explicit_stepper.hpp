@@ -86,10 +86,13 @@ struct LtsPlan {
   int substeps = 1;
   std::size_t n_fine_elements = 0;
 };
-/// Plans dt (safety times the coarse limit, or dt_s when > 0) and p = ceil(dt / (safety * fine limit)).
 /// The fewest substeps p for which the fine modes stay stable at dt: dt^2 omega^2 <= 2 (1 + 1 / delta) P'(1) with
 /// omega = 2 / (safety fine_stable_dt) (lts_chebyshev(p, kLtsNu); P'(1) grows as p^2).
 int lts_substeps(double dt_s, double fine_stable_dt_s, double safety);
+/// A plan from the two stable limits (any model's): dt = safety * the coarse limit (or dt_s when > 0) and its
+/// substeps; InputError("--dt-s") for a dt_s above the coarse limit.
+LtsPlan lts_plan(double coarse_stable_dt_s, double fine_stable_dt_s, double safety, double dt_s);
+/// Plans dt (safety times the coarse limit, or dt_s when > 0) and p = ceil(dt / (safety * fine limit)).
 LtsPlan plan_local_time_stepping(const ElasticBox& box, const std::vector<std::uint8_t>& fine_element, double safety = 0.9,
                                  double dt_s = 0, double lambda_max = 0, double damping_tau_s = 0);
 
