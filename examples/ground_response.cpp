@@ -15,8 +15,8 @@
 // default to the representative values of the validation case (printed as such).
 // Writes DIR/receivers.csv (t_s, then NAME_ux_m ... NAME_az_m_s2 per receiver d0m, d1m, ...; t_s in the force
 // file's time), DIR/surface.pvd + DIR/snapshots/*.vtu, DIR/resolution.txt, DIR/case.toml, DIR/run.json.
-// --method green: the same receivers.csv from the Green's functions of the wheel tracks (one impulse run per
-// track, cached in --green-cache DIR; stages/ground/green_route.hpp), no snapshots:
+// --method green: the same receivers.csv from the Green's functions of the wheel tracks (impulse runs per
+// track and load class, cached in --green-cache DIR; stages/ground/green_route.hpp), no snapshots:
 //   ./build/default/examples/ground_response --forces results/vehicle/contact_forces.csv --fmax-hz 15 --method green --out results/g
 // Over MPI (a build with Open MPI): `mpirun -np N ground_response ... --method direct` splits the box into N
 // slabs along x, one per rank (runtime sem/slab_partition.hpp); the receivers equal the one-process run's to

@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
     base.set_default("obstacle.type", std::string("trapezoid"));
     base.set_default("ground.fmax_hz", kQuickFmax_hz);
     base.set_default("output.snapshot_every", std::int64_t(0));  // no VTU snapshots per scenario
-    base.set_default("ground.method", std::string(base.has("ground.route") && base.text("ground.route") == "hemisphere" ? "direct" : "green"));     // one impulse run per wheel track, then convolutions
+    base.set_default("ground.method", std::string(base.has("ground.route") && base.text("ground.route") == "hemisphere" ? "direct" : "green"));     // impulse runs per wheel track, then convolutions
     const bool full = cli.full;
     std::vector<Scenario> scenarios = base.sensitivity.scenarios ? *base.sensitivity.scenarios : default_scenarios();
     std::vector<double> sweep = base.sensitivity.sweep_speeds_km_h ? *base.sensitivity.sweep_speeds_km_h

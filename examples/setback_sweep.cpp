@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
       std::printf("setback_sweep: the case's [sensitivity] section is read by sensitivity only\n");
     base.set_default("ground.fmax_hz", kQuickFmax_hz);
     base.set_default("output.snapshot_every", std::int64_t(0));  // no VTU snapshots per scenario
-    base.set_default("ground.method", std::string(base.has("ground.route") && base.text("ground.route") == "hemisphere" ? "direct" : "green"));     // one impulse run per wheel track, then convolutions
+    base.set_default("ground.method", std::string(base.has("ground.route") && base.text("ground.route") == "hemisphere" ? "direct" : "green"));     // impulse runs per wheel track, then convolutions
     const bool green = base.text("ground.method") == "green";
 
     // Per vehicle the speeds from the fastest: its window reaches farthest along x, so that with the Green's

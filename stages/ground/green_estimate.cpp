@@ -23,17 +23,18 @@ Estimate green_estimate(const std::vector<double>& x_edges_m, int order, double 
                         const sem::WheelForces& forces, const green::ConvolutionCase& cc, std::size_t n_receivers,
                         std::size_t n_samples) {
   Estimate e;
-  const std::size_t n_x = (x_edges_m.size() - 1) * std::size_t(order) + 1;
-  const double track_bytes = double(n_x * n_receivers * green::kGreenComponents * n_samples) * sizeof(float);
+  // The stored series: per load class, receiver and recorded edge (-x_max..x_max), nine components.
+  const std::size_t n_x = 2 * (x_edges_m.size() - 1) + 1, n_classes = green::load_classes(order);
+  const double track_bytes = double(n_classes * n_x * n_receivers * green::kGreenComponents * n_samples) * sizeof(float);
   const std::size_t n_tracks = tracks.size();
   constexpr double MB = 1024.0 * 1024.0;
   e.add_memory("functions", double(n_tracks) * track_bytes / MB);
   // Reading or writing a cache file: the HDF5 library's own memory.
   e.add_memory("cache io", kHdf5LibraryMb);
-  // The convolution's own arrays: the output columns, the loads' spectra (two per track and node).
+  // The convolution's own arrays: the output columns, the loads' spectra (two per track and stored series).
   const double n_out = std::ceil(cc.duration_s / (double(k) * dt_s)), n_freq = 0.5 * (n_out + double(n_samples));
   e.add_memory("convolution", (double(n_receivers * green::kGreenComponents) * n_out * 8 +
-                               2.0 * double(n_tracks * n_x) * n_freq * 16) / MB);
+                               2.0 * double(n_tracks * n_classes * n_x) * n_freq * 16) / MB);
   if (n_tracks > runs) e.add_time("cache read", double(n_tracks - runs) * track_bytes / kCacheBytesPerSecond);
   if (runs > 0) e.add_time("cache write", double(runs) * track_bytes / kCacheBytesPerSecond);
   e.add_time("convolution", green::convolution_seconds(x_edges_m, order, dt_s, k, half_length_s, duration_s, tracks,

@@ -43,7 +43,7 @@ std::string key_text(const GroundCase& c, const GroundSetup& s, const sem::Groun
     receivers += num(d);
   }
   std::string k;
-  k += "format = roadvib-green-1\n";
+  k += "format = roadvib-green-2\n";
   k += fmt::format("roadvib = {}\n", ROADVIB_VERSION);
   k += "soil = " + soil_layers_text(c.soil) + "\n";
   k += "road = " + road_layers_text(c.road) + "\n";
@@ -145,18 +145,20 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   }
   std::sort(tracks.begin(), tracks.end());
   (void)green::assign_tracks(forces, tracks, cc);
-  // How far along x the functions must reach: the farthest wheel from the receiver line during the run.
+  // How far along x the functions must reach: the farthest patch end from the receiver line during the run
   // (the wheels' x range over the run's samples is the setup's, box frame).
-  const double needed = std::max(std::abs(c.receiver_x - s.x_lo_m), std::abs(c.receiver_x - s.x_hi_m));
+  const double needed = std::max(std::abs(c.receiver_x - s.x_lo_m), std::abs(c.receiver_x - s.x_hi_m)) + 0.5 * c.patch_l;
   const double x_max = c.green_x_max > 0 ? c.green_x_max : std::max(2.0, 2 * std::ceil(needed / 2 + 1e-9));
   require(x_max >= needed - 1e-9, "--green-x-max-m",
-          fmt::format("{:g} m is shorter than this run needs: a wheel comes {:g} m from the receiver line", x_max, needed));
-  // The impulse runs' box: the moving-load run's y range and depth; along x symmetric about the load, from
-  // -(x_max + margin) to x_max + margin, so that the faces lie as far behind the load as ahead of the
-  // farthest recorded point (a moving-load run's loads sit between its faces, not next to one).
+          fmt::format("{:g} m is shorter than this run needs: a tyre patch comes {:g} m from the receiver line", x_max, needed));
+  // The impulse runs' box: the moving-load run's y range, depth and lattice along x (an element edge at the
+  // load's x = 0 as at the receiver line there), symmetric about the load from -(x_max + margin) to x_max +
+  // margin, so that the faces lie as far behind the load as ahead of the farthest recorded point (a
+  // moving-load run's loads sit between its faces, not next to one).
   sem::GroundModelSpec ms = s.model;
   const double layer = ms.absorbing_layer_m;
-  ms.x_min_m = -(x_max + s.border.margin_m + layer), ms.x_max_m = x_max + s.border.margin_m + layer, ms.x_breaks_m = {0.0};
+  ms.x_min_m = -(x_max + s.border.margin_m + layer), ms.x_max_m = x_max + s.border.margin_m + layer;
+  ms.x_breaks_m.clear(), ms.x_lattice_origin_m = 0.0;
   auto model = sem::build_ground_model(ms);
   const bool springs = s.load_part == sem::LoadPart::total && c.springs;
   if (springs) model.box.set_boundary_springs({0.0, 0.0, 0.0});
@@ -210,7 +212,8 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   const auto& xe = model.box.grid().x_m;
   const auto i0 = std::size_t(std::lower_bound(xe.begin(), xe.end(), -1e-9) - xe.begin());
   const auto i1 = std::size_t(std::lower_bound(xe.begin(), xe.end(), x_max - 1e-9) - xe.begin());
-  const std::size_t n_x = (i1 - i0) * std::size_t(c.order) + 1;
+  const std::size_t n_x = 2 * (i1 - i0) + 1;  // the recorded edges, -x_max..x_max
+  const std::size_t n_classes = green::load_classes(c.order);
   const auto n_samples = std::size_t(std::ceil((duration + 2 * pulse.half_length_s) / (double(k) * dt))) + 2;
 
   OutputDir dir(c.out);
@@ -229,7 +232,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   for (const auto& e : entries) places.push_back(e.place);
   const Estimate extra = green_estimate(x_edges, c.order, dt, k, pulse.half_length_s, duration, places, runs, forces, cc,
                                         s.distances_m.size(), n_samples);
-  const auto report = report_model(c, s, model, steps, n_samples, n_x * s.distances_m.size(), runs,
+  const auto report = report_model(c, s, model, steps, n_samples, n_x * s.distances_m.size(), runs * n_classes,
                                    green_run_steps(dt, k, pulse.half_length_s, duration), extra);
   nlohmann::json jt = nlohmann::json::array();
   std::vector<green::TrackGreen> stored;

@@ -36,11 +36,9 @@ TrackGreen make_green(std::size_t n_receivers, std::size_t n_edges, int order, s
   g.patch_length_m = 0.21;
   g.patch_width_m = 0.32;
   g.order = order;
-  for (std::size_t e = 0; e < n_edges; ++e) g.x_edges_m.push_back(0.75 * static_cast<double>(e * e) + 0.1 * e);
-  for (std::size_t e = 0; e + 1 < n_edges; ++e)
-    for (int j = 0; j < order; ++j)
-      g.x_m.push_back(g.x_edges_m[e] + (g.x_edges_m[e + 1] - g.x_edges_m[e]) * j / order + 1e-9 * j);
-  g.x_m.push_back(g.x_edges_m.back());
+  for (std::size_t e = 0; e < n_edges; ++e) g.x_edges_m.push_back(0.75 * static_cast<double>(e) + 1e-9 * double(e * e));
+  for (std::size_t i = 0; i + 1 < 2 * n_edges; ++i) g.x_m.push_back(0.75 * (static_cast<double>(i) - double(n_edges - 1)) + 1e-12 * i);
+  for (std::size_t a = 0; a < load_classes(order); ++a) g.load_x_m.push_back(0.1 + 0.2 * double(a) + 1e-13 * a);
   for (std::size_t r = 0; r < n_receivers; ++r) {
     g.receiver_distance_m.push_back(2.5 + 3.25 * static_cast<double>(r));
     g.receiver_z_m.push_back(r == 0 ? 0.1 : -1e-3 * static_cast<double>(r));
@@ -53,7 +51,7 @@ TrackGreen make_green(std::size_t n_receivers, std::size_t n_edges, int order, s
   g.x_max_m = g.x_edges_m.back();
   g.duration_s = 1.75;
   g.fmax_hz = 100;
-  g.data.resize(n_receivers * g.x_m.size() * kGreenComponents * n_t);
+  g.data.resize(g.n_classes() * n_receivers * g.x_m.size() * kGreenComponents * n_t);
   for (std::size_t i = 0; i < g.data.size(); ++i) g.data[i] = static_cast<float>(i) * 0.5f - 1000.25f;
   if (g.data.size() >= 5) {
     g.data[0] = -0.0f;
@@ -74,6 +72,7 @@ void expect_same_header(const TrackGreen& a, const TrackGreen& b) {
   EXPECT_EQ(a.patch_width_m, b.patch_width_m);
   EXPECT_EQ(a.order, b.order);
   EXPECT_EQ(a.x_edges_m, b.x_edges_m);
+  EXPECT_EQ(a.load_x_m, b.load_x_m);
   EXPECT_EQ(a.x_m, b.x_m);
   EXPECT_EQ(a.receiver_distance_m, b.receiver_distance_m);
   EXPECT_EQ(a.receiver_z_m, b.receiver_z_m);
@@ -154,7 +153,7 @@ TEST_F(GreenStore, RoundTripIsBitwiseAndLeavesNoTemporaryFile) {
   const TrackGreen back = read_track_green(file);
   expect_same_header(back, g);
   EXPECT_TRUE(bitwise_equal(back.data, g.data));
-  EXPECT_EQ(back.series(1, 3, 7)[4], g.series(1, 3, 7)[4]);
+  EXPECT_EQ(back.series(1, 1, 3, 7)[4], g.series(1, 1, 3, 7)[4]);
 
   // Writing again replaces the file.
   TrackGreen h = g;
@@ -204,15 +203,15 @@ TEST_F(GreenStore, LayoutSeenByOtherHdf5Readers) {
     EXPECT_TRUE(H5Tequal(type, H5T_IEEE_F32LE) > 0);
     H5Tclose(type);
     const hid_t space = H5Dget_space(d);
-    std::array<hsize_t, 4> dims{};
-    ASSERT_EQ(H5Sget_simple_extent_ndims(space), 4);
+    std::array<hsize_t, 5> dims{};
+    ASSERT_EQ(H5Sget_simple_extent_ndims(space), 5);
     H5Sget_simple_extent_dims(space, dims.data(), nullptr);
     H5Sclose(space);
-    EXPECT_EQ(dims, (std::array<hsize_t, 4>{2, 5, 3, 7}));
+    EXPECT_EQ(dims, (std::array<hsize_t, 5>{2, 2, 5, 3, 7}));  // order 2: load classes 0 and 1
     const hid_t dcpl = H5Dget_create_plist(d);
-    std::array<hsize_t, 4> chunk{};
-    ASSERT_EQ(H5Pget_chunk(dcpl, 4, chunk.data()), 4);
-    EXPECT_EQ(chunk, (std::array<hsize_t, 4>{1, 5, 3, 7}));
+    std::array<hsize_t, 5> chunk{};
+    ASSERT_EQ(H5Pget_chunk(dcpl, 5, chunk.data()), 5);
+    EXPECT_EQ(chunk, (std::array<hsize_t, 5>{1, 1, 5, 3, 7}));
     bool fletcher = false;
     for (int i = 0; i < H5Pget_nfilters(dcpl); ++i) {
       unsigned flags = 0;
@@ -222,11 +221,11 @@ TEST_F(GreenStore, LayoutSeenByOtherHdf5Readers) {
     }
     EXPECT_TRUE(fletcher);
     H5Pclose(dcpl);
-    // Component c0 + 1 (y) at receiver 1, x index 2 is the file's [1][2][1][:].
-    std::vector<float> all(2 * 5 * 3 * 7);
+    // Component c0 + 1 (y) of load class 1 at receiver 1, x index 2 is the file's [1][1][2][1][:].
+    std::vector<float> all(2 * 2 * 5 * 3 * 7);
     ASSERT_GE(H5Dread(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data()), 0);
     for (std::size_t k = 0; k < 7; ++k)
-      EXPECT_EQ(all[((1 * 5 + 2) * 3 + 1) * 7 + k], g.series(1, 2, c0 + 1)[k]);
+      EXPECT_EQ(all[(((1 * 2 + 1) * 5 + 2) * 3 + 1) * 7 + k], g.series(1, 1, 2, c0 + 1)[k]);
     H5Dclose(d);
   }
   for (const char* a : {"format", "units", "description", "key_text", "dt_s", "lag0", "order"})
@@ -242,6 +241,9 @@ TEST_F(GreenStore, InconsistentInputIsNotWritten) {
   g = make_green(2, 3, 2, 7);
   g.x_m.pop_back();
   expect_input_error([&] { write_track_green(file, g); }, {file.string(), "x_m has 4 values, expected 5"});
+  g = make_green(2, 3, 2, 7);
+  g.load_x_m.push_back(0.5);
+  expect_input_error([&] { write_track_green(file, g); }, {file.string(), "load_x_m has 3 values, expected 2"});
   EXPECT_TRUE(folder_entries(dir_).empty());
 }
 
@@ -298,7 +300,7 @@ TEST_F(GreenStore, RefusesInconsistentDimensions) {
   replace_vector(file, "receiver_distance_m", {1, 2, 3});
   replace_vector(file, "receiver_z_m", {0, 0, 0});
   expect_input_error([&] { read_track_green(file); },
-                     {file.string(), "/velocity_m_s_per_N has 2 receivers (dimension 0), expected 3"});
+                     {file.string(), "/velocity_m_s_per_N has 2 receivers (dimension 1), expected 3"});
 }
 
 TEST_F(GreenStore, DamagedDataFailTheirChecksum) {
@@ -308,7 +310,7 @@ TEST_F(GreenStore, DamagedDataFailTheirChecksum) {
   write_track_green(file, g);
 
   // Find the bytes of 4 samples in the middle of one velocity series (distinct values: one place) and flip them.
-  const float* p = g.series(1, 4, 4) + 1000;
+  const float* p = g.series(1, 1, 4, 4) + 1000;
   const std::string needle(reinterpret_cast<const char*>(p), 4 * sizeof(float));
   std::string bytes;
   {

@@ -1,12 +1,12 @@
 // The Green's-function route against the moving-load run (ground_response's two methods on the same case):
 // a two-axle vehicle at 30 km/h with and without the road, and a standing load (v = 0) switched on by the
-// ramp. The two routes' boxes differ (the moving-load run's follows the load path, the impulse runs' is
-// centred on the load), and so do their borders' and elements' errors. Held here, in the resolved band
-// (below 0.8 f_max) at 8 and 16 m: PPV_z within 1 % for the moving vehicle; the relative L2 of the velocity
-// vector within 2 % for the standing load. Printed, not held (they do not meet those figures on this coarse
-// model): the moving vehicle's L2 (vz 1.8-2.6 %, vx up to 11 %), the standing load's PPV_z (up to 1.6 %),
-// and the receiver 2 m from the centre line (1 m from a wheel track: the near field, within one element of
-// the load).
+// ramp. Both boxes are one lattice along x (the receiver line and the load on element edges), but the
+// moving-load run's box follows the load path and the impulse runs' is centred on the load, so their
+// borders differ, and on this small, coarse model (10.8 m elements, 8 Hz) that is what is left. Held here,
+// in the resolved band (below 0.8 f_max) at 8 and 16 m: PPV_z within 1 % for the moving vehicle; the
+// relative L2 of the velocity vector within 2 % for the standing load. Printed, not held: the moving
+// vehicle's L2 (vz 1.7-2.5 %, vx up to 22 % at 16 m, where the x faces are nearest), and the receiver 2 m
+// from the centre line, 1 m from a wheel track (the velocity's L2 0.9 % with the road, 2.1 % without).
 #include "green_cases.hpp"
 
 using namespace roadvib;

@@ -9,11 +9,15 @@
 //   after the transient with the viscous-spring boundary, while pure dashpots keep it drifting;
 // - patch test: with the road made of the soil's material, a linear displacement field gives zero force at
 //   every node inside the body, across the road-soil interface and the layer interfaces;
-// - a model without the road reproduces lamb's layered run on the same grid.
+// - a model without the road reproduces lamb's layered run on the same grid;
+// - a lattice along x: equal elements through its origin in boxes of any x range.
 #include <cmath>
 #include <gtest/gtest.h>
 #include <sstream>
 
+#include <limits>
+
+#include "roadvib/common/error.hpp"
 #include "roadvib/ground/ricker.hpp"
 #include "small_ground.hpp"
 #include "roadvib/sem/ground_run.hpp"
@@ -218,4 +222,38 @@ TEST(SemGroundModel, NoRoadModelReproducesLambLayered) {
     for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
     EXPECT_LE(d, 1e-9 * peak(a)) << k;
   }
+}
+
+TEST(SemGroundModel, ALatticeAlongXGivesEqualElementsThroughItsOrigin) {
+  // Two boxes of other x ranges on the lattice through x = 0.7 m: the same elements, shifted by whole ones,
+  // between their absorbing layers (graded beyond them); without the lattice the range is split evenly.
+  auto edges = [](double x0, double x1, double origin) {
+    GroundModelSpec s = small_spec(false);
+    s.x_min_m = x0, s.x_max_m = x1, s.absorbing_layer_m = 2, s.x_lattice_origin_m = origin;
+    return build_ground_model(s).box.grid().x_m;
+  };
+  const auto a = edges(-6, 6, 0.7), b = edges(-9.3, 4.1, 0.7);
+  auto inner = [](const std::vector<double>& x) {  // the edges between the 2 m layers
+    std::vector<double> out;
+    for (double v : x)
+      if (v >= x.front() + 2 - 1e-9 && v <= x.back() - 2 + 1e-9) out.push_back(v);
+    return out;
+  };
+  const auto ia = inner(a), ib = inner(b);
+  const double h = ia[1] - ia[0];
+  for (const auto* x : {&ia, &ib})
+    for (std::size_t i = 0; i < x->size(); ++i) {
+      const double k = ((*x)[i] - 0.7) / h;
+      EXPECT_NEAR(k, std::round(k), 1e-9) << "edge " << (*x)[i] << " off the lattice";
+    }
+  EXPECT_LE(a.front(), -6.0);  // the range grows outward to whole elements
+  EXPECT_GE(a.back(), 6.0);
+  EXPECT_GT(a.front(), -6.0 - h);
+  EXPECT_LT(a.back(), 6.0 + h);
+  const auto plain = edges(-6, 6, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_DOUBLE_EQ(plain.front(), -6.0);
+  EXPECT_DOUBLE_EQ(plain.back(), 6.0);
+  GroundModelSpec s = small_spec(false);
+  s.x_lattice_origin_m = 7.5;
+  EXPECT_THROW(build_ground_model(s), roadvib::InputError);
 }

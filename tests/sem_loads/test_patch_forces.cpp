@@ -98,3 +98,27 @@ TEST(SemPatchForces, WholeElementGivesGllWeights) {
       }
   }
 }
+
+TEST(SemPatchForces, APatchIsTheSumOfItsAxisWeightsTimesNodeLineLoads) {
+  // The Green's functions' load classes rest on this split: the patch's nodal forces are, node line by node
+  // line along x, axis_load_weights (along x) times add_node_line_forces (the patch's shape across y), for a
+  // patch inside one element and one straddling an edge, orders 2 to 5.
+  for (int order = 2; order <= 5; ++order)
+    for (const auto& [x0, x1] : {std::pair{0.31, 0.52}, std::pair{0.9, 1.12}}) {
+      SCOPED_TRACE(::testing::Message() << "order " << order << ", x " << x0 << ".." << x1);
+      const auto box = test::make_box(order, {0.0, 1.0, 2.0}, {0.0, 0.8, 1.6});
+      std::vector<std::pair<std::size_t, double>> patch, split;
+      add_patch_forces(box, x0, x1, 0.5, 0.75, 7e3, patch);
+      for (const auto& [ix, w] : axis_load_weights(box.grid().x_m, box.gll(), x0, x1))
+        add_node_line_forces(box, ix, 0.5, 0.75, 7e3 * w, split);
+      std::vector<double> a(box.n_dofs(), 0.0), b(box.n_dofs(), 0.0);
+      for (const auto& [d, v] : patch) a[d] += v;
+      for (const auto& [d, v] : split) b[d] += v;
+      double largest = 0;
+      for (std::size_t d = 0; d < a.size(); ++d) {
+        EXPECT_NEAR(a[d], b[d], 1e-12 * 7e3) << "dof " << d;
+        largest = std::max(largest, std::abs(a[d]));
+      }
+      EXPECT_GT(largest, 100.0);
+    }
+}

@@ -151,9 +151,10 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   const sem::Gll gll = sem::make_gll(g0.order);
   const auto N = std::size_t(g0.order);
 
-  // Per track and node: the load sequences (even: y, z components; odd: x), as spectra.
+  // Per track and stored series (load class a, recording point i): the load sequences (even: y, z
+  // components; odd: x), as spectra.
   struct NodeLoad {
-    std::size_t node;
+    std::size_t cls, point;
     std::vector<std::complex<double>> even, odd;
   };
   std::vector<std::vector<NodeLoad>> loads(tracks.size());
@@ -163,10 +164,16 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   fftw_plan inv = fftw_plan_dft_c2r_1d(int(L), spec.get(), in.get(), FFTW_ESTIMATE);
   for (std::size_t tr = 0; tr < tracks.size(); ++tr) {
     const TrackGreen& g = *tracks[tr];
-    const std::size_t nx = g.n_x();
-    // Per side of a pair (one side for a single track): the load sequences of the wheels on it.
-    std::vector<std::vector<double>> sides_even[2] = {std::vector<std::vector<double>>(nx), std::vector<std::vector<double>>(nx)};
-    std::vector<std::vector<double>> sides_odd[2] = {std::vector<std::vector<double>>(nx), std::vector<std::vector<double>>(nx)};
+    const std::size_t E = g.x_edges_m.size() - 1, nx = g.n_x(), nc = g.n_classes();
+    const double h = g.element_m(), hl = 0.5 * g.patch_length_m;
+    const auto NE = long(N * E);
+    // The moving-load run's lattice about the receiver line (an element edge), from -x_max to x_max.
+    std::vector<double> lattice(2 * E + 1);
+    for (std::size_t e = 0; e <= 2 * E; ++e) lattice[e] = (double(e) - double(E)) * h;
+    // Per side of a pair (one side for a single track): the load sequences of the wheels on it, per stored
+    // series (class a, point i).
+    std::vector<std::vector<double>> sides_even[2] = {std::vector<std::vector<double>>(nc * nx), std::vector<std::vector<double>>(nc * nx)};
+    std::vector<std::vector<double>> sides_odd[2] = {std::vector<std::vector<double>>(nc * nx), std::vector<std::vector<double>>(nc * nx)};
     for (std::size_t j = 0; j < f.n_wheels(); ++j) {
       if (track_of[j] != tr) continue;
       auto& even = sides_even[side_of[j]];
@@ -175,22 +182,26 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
         const double t = c.t_begin_s + double(m) * dtg;
         const double F = loaded_force(f, j, c, t) * dtg;
         const double xw = at(f.t_s, f.wheels[j].x_m, t) + c.x_shift_m;
-        const double xi = c.receiver_x_m - xw, ax = std::abs(xi);
-        if (ax > g.x_max_m + 1e-9 && m >= n_out) continue;  // past the window: beyond the functions' reach
-        if (ax > g.x_max_m + 1e-9)
+        const double s_rel = xw - c.receiver_x_m, reach = std::abs(s_rel) + hl;
+        if (reach > g.x_max_m + 1e-9 && m >= n_out) continue;  // past the window: beyond the functions' reach
+        if (reach > g.x_max_m + 1e-9)
           throw InputError(f.per_wheel ? fmt::format("--forces x_wheel{}_m", j + 1) : fmt::format("--forces x_axle{}_m", f.wheels[j].axle),
-                           fmt::format("{} is {:g} m from the receiver line at t = {:g} s; the Green's functions reach "
-                                       "{:g} m (a larger --green-x-max-m, or a shorter run)",
-                                       wheel_text(f, j), ax, t, g.x_max_m));
-        std::size_t e;
-        double r;
-        sem::locate_1d(g.x_edges_m, std::min(ax, g.x_max_m), e, r);
-        const auto l = sem::lagrange_basis(gll, r);
-        for (std::size_t a = 0; a <= N; ++a) {
-          const std::size_t node = e * N + a;
-          if (even[node].empty()) even[node].assign(n_in, 0.0), odd[node].assign(n_in, 0.0);
-          even[node][m] += F * l[a];
-          odd[node][m] += (xi < 0 ? -1.0 : 1.0) * F * l[a];
+                           fmt::format("{}'s patch reaches {:g} m from the receiver line at t = {:g} s; the Green's "
+                                       "functions reach {:g} m (a larger --green-x-max-m, or a shorter run)",
+                                       wheel_text(f, j), reach, t, g.x_max_m));
+        // The patch's consistent nodal loads on the lattice (as the moving-load run places them); node q at
+        // x = e h + x_a (a = 0..N-1) is class a, or the mirror image of class N - a (green/track_green.hpp).
+        for (const auto& [q, w] : sem::axis_load_weights(lattice, gll, s_rel - hl, s_rel + hl)) {
+          const long qr = long(q) - NE;
+          const long e = qr >= 0 ? qr / long(N) : -((-qr + long(N) - 1) / long(N));
+          const auto a = std::size_t(qr - e * long(N));
+          const bool mirrored = a > N / 2;
+          const std::size_t cls = mirrored ? N - a : a;
+          const long jx = mirrored ? e + 1 : -e;  // the recording edge: offset jx h - x_cls = receiver - node
+          const auto slot = cls * nx + std::size_t(jx + long(E));
+          if (even[slot].empty()) even[slot].assign(n_in, 0.0), odd[slot].assign(n_in, 0.0);
+          even[slot][m] += F * w;
+          odd[slot][m] += (mirrored ? -1.0 : 1.0) * F * w;
         }
       }
     }
@@ -199,8 +210,8 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
     const auto& even = sides_even[0];
     const auto& odd = sides_odd[0];
     if (g.paired())
-      for (std::size_t node = 0; node < nx; ++node) {
-        const auto &a = sides_even[0][node], &b = sides_even[1][node];
+      for (std::size_t slot = 0; slot < nc * nx; ++slot) {
+        const auto &a = sides_even[0][slot], &b = sides_even[1][slot];
         double scale = 0, worst = 0;
         for (std::size_t m = 0; m < std::max(a.size(), b.size()); ++m) {
           const double va = m < a.size() ? a[m] : 0, vb = m < b.size() ? b[m] : 0;
@@ -224,8 +235,8 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
                std::polar(1.0, 2 * std::numbers::pi * double((q * g.lag0) % L) / double(L));
       return s;
     };
-    for (std::size_t node = 0; node < nx; ++node)
-      if (!even[node].empty()) loads[tr].push_back({node, transform(even[node]), transform(odd[node])});
+    for (std::size_t slot = 0; slot < nc * nx; ++slot)
+      if (!even[slot].empty()) loads[tr].push_back({slot / nx, slot % nx, transform(even[slot]), transform(odd[slot])});
   }
 
   // Per receiver and component: U = sum over tracks and nodes of A_k G_k, then one inverse transform.
@@ -245,7 +256,7 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
         const TrackGreen& g = *tracks[tr];
         for (const auto& nl : loads[tr]) {
           std::fill(in.get(), in.get() + L, 0.0);
-          const float* s = g.series(r, nl.node, comp);
+          const float* s = g.series(nl.cls, r, nl.point, comp);
           for (std::size_t i = 0; i < g.n_t; ++i) in[i] = s[i];
           fftw_execute(fwd);
           const auto& A = odd ? nl.odd : nl.even;
@@ -275,7 +286,13 @@ double convolution_seconds(const std::vector<double>& x_edges_m, int order, doub
   if (n_receivers == 0 || places.empty()) return 0;
   // Stand-ins of the tracks: run_track_green's grid and sampling, zero series.
   TrackGreen g;
-  g.order = order, g.x_edges_m = x_edges_m, g.x_m = sem::node_coordinates(x_edges_m, sem::make_gll(order));
+  g.order = order, g.x_edges_m = x_edges_m;
+  const std::size_t E = x_edges_m.size() - 1;
+  const double h = x_edges_m[1] - x_edges_m[0];
+  for (std::size_t i = 0; i <= 2 * E; ++i) g.x_m.push_back((double(i) - double(E)) * h);
+  const sem::Gll gll = sem::make_gll(order);
+  for (std::size_t a = 0; a < load_classes(order); ++a) g.load_x_m.push_back(0.5 * (gll.x[a] + 1) * h);
+  g.patch_length_m = 0.1 * h;  // a stand-in: the work hardly depends on the patch's length
   g.x_max_m = x_edges_m.back(), g.step_dt_s = step_dt_s, g.dt_s = double(steps_per_sample) * step_dt_s;
   g.lag0 = std::size_t(std::ceil(half_length_s / g.dt_s - 1e-9));
   g.n_t = g.lag0 + std::size_t(std::ceil(duration_s / g.dt_s - 1e-9)) + 1;
@@ -286,7 +303,7 @@ double convolution_seconds(const std::vector<double>& x_edges_m, int order, doub
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     tracks[t].track_y_m = places[t].y_m, tracks[t].twin_track_y_m = places[t].twin_y_m;
     tracks[t].receiver_distance_m.assign(nr, 0.0);
-    tracks[t].data.assign(nr * g.n_x() * kGreenComponents * g.n_t, 0.0f);
+    tracks[t].data.assign(g.n_classes() * nr * g.n_x() * kGreenComponents * g.n_t, 0.0f);
     ptrs.push_back(&tracks[t]);
   }
   ConvolutionCase cc = c;

@@ -23,23 +23,24 @@ namespace roadvib::green {
 
 namespace {
 
-constexpr const char* kFormat = "roadvib-green-1";
+constexpr const char* kFormat = "roadvib-green-2";
 constexpr const char* kUnits =
-    "x_edges_m, x_m, receiver_distance_m, receiver_z_m: m; lag_s: s; displacement_m_per_N: m/N; "
+    "x_edges_m, load_x_m, x_m, receiver_distance_m, receiver_z_m: m; lag_s: s; displacement_m_per_N: m/N; "
     "velocity_m_s_per_N: m/s/N; acceleration_m_s2_per_N: m/s^2/N; track_y_m, twin_track_y_m, patch_length_m, patch_width_m, "
     "x_max_m: m; dt_s, step_dt_s, duration_s, pulse_half_length_s: s; fmax_hz, pulse_f_pass_hz, pulse_f_stop_hz: Hz";
 constexpr const char* kDescription =
-    "Surface response per newton of an x-invariant road to a band-limited vertical impulse on one tyre patch "
-    "at x = 0, y = track_y_m (with a second patch at y = twin_track_y_m, loaded with it, when that attribute is "
-    "present), recorded at x = x_m (x >= 0) and y = -receiver_distance_m, "
-    "series [receiver][x][x y z][lag].";
+    "Surface response per newton of an x-invariant road to a band-limited vertical impulse on the line of "
+    "surface nodes at x = load_x_m[class] (one per load class: the GLL nodes of the element [0, h] up to its "
+    "middle), spread across a tyre patch's width about y = track_y_m (with a second line about y = "
+    "twin_track_y_m, loaded with it, when that attribute is present), recorded at the element edges x = x_m and "
+    "y = -receiver_distance_m, series [class][receiver][x][x y z][lag].";
 
-/// One 4D dataset: its name and the first of its three components in TrackGreen::data.
-struct Series4d {
+/// One 5D dataset: its name and the first of its three components in TrackGreen::data.
+struct Series5d {
   const char* name;
   std::size_t first_component;
 };
-constexpr std::array<Series4d, 3> kSeries{{{"displacement_m_per_N", 0},
+constexpr std::array<Series5d, 3> kSeries{{{"displacement_m_per_N", 0},
                                            {"velocity_m_s_per_N", 3},
                                            {"acceleration_m_s2_per_N", 6}}};
 constexpr std::size_t kXyz = 3;
@@ -133,10 +134,12 @@ std::string grid_problem(const TrackGreen& g) {
   if (g.order < 1) return fmt::format("order is {}, expected a positive element order", g.order);
   if (g.x_edges_m.size() < 2)
     return fmt::format("x_edges_m has {} values, expected at least 2 (one element)", g.x_edges_m.size());
-  const std::size_t n_x = (g.x_edges_m.size() - 1) * static_cast<std::size_t>(g.order) + 1;
+  const std::size_t n_x = 2 * (g.x_edges_m.size() - 1) + 1;
   if (g.x_m.size() != n_x)
-    return fmt::format("x_m has {} values, expected {} ((x_edges_m {} - 1) x order {} + 1)", g.x_m.size(), n_x,
-                       g.x_edges_m.size(), g.order);
+    return fmt::format("x_m has {} values, expected {} (2 (x_edges_m {} - 1) + 1)", g.x_m.size(), n_x, g.x_edges_m.size());
+  if (g.load_x_m.size() != load_classes(g.order))
+    return fmt::format("load_x_m has {} values, expected {} (order {} / 2 + 1 load classes)", g.load_x_m.size(),
+                       load_classes(g.order), g.order);
   if (g.receiver_z_m.size() != g.receiver_distance_m.size())
     return fmt::format("receiver_z_m has {} values, receiver_distance_m {} (one per receiver each)",
                        g.receiver_z_m.size(), g.receiver_distance_m.size());
@@ -176,32 +179,32 @@ void write_vector(hid_t file, const char* name, const std::vector<double>& v) {
   if (!v.empty()) check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), what);
 }
 
-/// Chunk [1][cx][3][ct]: one receiver, all of x and lag unless that exceeds kMaxChunkBytes (then fewer x,
-/// and fewer lags only if a single x is still too large).
-std::array<hsize_t, 4> chunk_dims(std::size_t n_x, std::size_t n_t) {
+/// Chunk [1][1][cx][3][ct]: one class and receiver, all of x and lag unless that exceeds kMaxChunkBytes (then
+/// fewer x, and fewer lags only if a single x is still too large).
+std::array<hsize_t, 5> chunk_dims(std::size_t n_x, std::size_t n_t) {
   const std::uint64_t per_x = std::uint64_t{kXyz} * n_t * sizeof(float);
   if (per_x <= kMaxChunkBytes) {
     const std::uint64_t cx = std::min<std::uint64_t>(n_x, kMaxChunkBytes / per_x);
-    return {1, cx, kXyz, n_t};
+    return {1, 1, cx, kXyz, n_t};
   }
-  return {1, 1, kXyz, kMaxChunkBytes / (kXyz * sizeof(float))};
+  return {1, 1, 1, kXyz, kMaxChunkBytes / (kXyz * sizeof(float))};
 }
 
-void write_series(hid_t file, const Series4d& s, const TrackGreen& g) {
+void write_series(hid_t file, const Series5d& s, const TrackGreen& g) {
   const std::string what = fmt::format("writing dataset /{}", s.name);
-  const hsize_t n_r = g.n_receivers(), n_x = g.n_x(), n_t = g.n_t;
-  const hsize_t file_dims[4] = {n_r, n_x, kXyz, n_t};
-  Dataspace file_space(H5Screate_simple(4, file_dims, nullptr), what);
+  const hsize_t n_c = g.n_classes(), n_r = g.n_receivers(), n_x = g.n_x(), n_t = g.n_t;
+  const hsize_t file_dims[5] = {n_c, n_r, n_x, kXyz, n_t};
+  Dataspace file_space(H5Screate_simple(5, file_dims, nullptr), what);
   PropList dcpl(H5Pcreate(H5P_DATASET_CREATE), what);
-  const std::array<hsize_t, 4> chunk = chunk_dims(g.n_x(), g.n_t);
-  check(H5Pset_chunk(dcpl.get(), 4, chunk.data()), what);
+  const std::array<hsize_t, 5> chunk = chunk_dims(g.n_x(), g.n_t);
+  check(H5Pset_chunk(dcpl.get(), 5, chunk.data()), what);
   check(H5Pset_fletcher32(dcpl.get()), what);
   Dataset d(H5Dcreate2(file, s.name, H5T_IEEE_F32LE, file_space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
             what);
-  // TrackGreen::data is [receiver][x][9 components][lag]: select this dataset's three components in memory.
-  const hsize_t mem_dims[4] = {n_r, n_x, kGreenComponents, n_t};
-  Dataspace mem_space(H5Screate_simple(4, mem_dims, nullptr), what);
-  const hsize_t start[4] = {0, 0, s.first_component, 0}, count[4] = {n_r, n_x, kXyz, n_t};
+  // TrackGreen::data is [class][receiver][x][9 components][lag]: select this dataset's three components in memory.
+  const hsize_t mem_dims[5] = {n_c, n_r, n_x, kGreenComponents, n_t};
+  Dataspace mem_space(H5Screate_simple(5, mem_dims, nullptr), what);
+  const hsize_t start[5] = {0, 0, 0, s.first_component, 0}, count[5] = {n_c, n_r, n_x, kXyz, n_t};
   check(H5Sselect_hyperslab(mem_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), what);
   check(H5Dwrite(d.get(), H5T_NATIVE_FLOAT, mem_space.get(), file_space.get(), H5P_DEFAULT, g.data.data()), what);
 }
@@ -211,10 +214,10 @@ void check_writable(const std::filesystem::path& file, const TrackGreen& g) {
   if (const std::string problem = grid_problem(g); !problem.empty()) bad(problem);
   if (g.n_receivers() == 0 || g.n_t == 0)
     bad(fmt::format("nothing to write: {} receivers, {} samples (both must be positive)", g.n_receivers(), g.n_t));
-  const std::size_t expected = g.n_receivers() * g.n_x() * kGreenComponents * g.n_t;
+  const std::size_t expected = g.n_classes() * g.n_receivers() * g.n_x() * kGreenComponents * g.n_t;
   if (g.data.size() != expected)
-    bad(fmt::format("data has {} values, expected {} ({} receivers x {} x x {} components x {} samples)",
-                    g.data.size(), expected, g.n_receivers(), g.n_x(), kGreenComponents, g.n_t));
+    bad(fmt::format("data has {} values, expected {} ({} load classes x {} receivers x {} x x {} components x {} samples)",
+                    g.data.size(), expected, g.n_classes(), g.n_receivers(), g.n_x(), kGreenComponents, g.n_t));
   if (g.lag0 > static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max())) bad("lag0 out of range");
 }
 
@@ -245,13 +248,14 @@ void write_file(const std::filesystem::path& tmp, const TrackGreen& g) {
   write_string_attribute(root, "description", kDescription);
 
   write_vector(root, "x_edges_m", g.x_edges_m);
+  write_vector(root, "load_x_m", g.load_x_m);
   write_vector(root, "x_m", g.x_m);
   write_vector(root, "receiver_distance_m", g.receiver_distance_m);
   write_vector(root, "receiver_z_m", g.receiver_z_m);
   std::vector<double> lag(g.n_t);
   for (std::size_t k = 0; k < g.n_t; ++k) lag[k] = (static_cast<double>(k) - static_cast<double>(g.lag0)) * g.dt_s;
   write_vector(root, "lag_s", lag);
-  for (const Series4d& s : kSeries) write_series(root, s, g);
+  for (const Series5d& s : kSeries) write_series(root, s, g);
   f.close("closing the file");
 }
 
@@ -360,16 +364,17 @@ std::vector<double> read_vector(hid_t file, const char* name) {
   return v;
 }
 
-/// Opens one 4D dataset and checks its dims against [n_receivers][n_x][3][n_t] (n_t == 0: take its own).
-Dataset open_series(hid_t file, const Series4d& s, TrackGreen& g) {
+/// Opens one 5D dataset and checks its dims against [n_classes][n_receivers][n_x][3][n_t] (n_t == 0: take its own).
+Dataset open_series(hid_t file, const Series5d& s, TrackGreen& g) {
   std::vector<hsize_t> dims;
-  Dataset d = open_dataset(file, s.name, 4, dims);
-  if (g.n_t == 0) g.n_t = dims[3];
-  const std::array<std::pair<hsize_t, const char*>, 4> expected{{{g.n_receivers(), "receivers"},
+  Dataset d = open_dataset(file, s.name, 5, dims);
+  if (g.n_t == 0) g.n_t = dims[4];
+  const std::array<std::pair<hsize_t, const char*>, 5> expected{{{g.n_classes(), "load classes (the length of load_x_m)"},
+                                                                 {g.n_receivers(), "receivers"},
                                                                  {g.n_x(), "x (the length of x_m)"},
                                                                  {kXyz, "components"},
                                                                  {g.n_t, "samples"}}};
-  for (std::size_t i = 0; i < 4; ++i)
+  for (std::size_t i = 0; i < 5; ++i)
     if (dims[i] != expected[i].first)
       throw Failure(fmt::format("dataset /{} has {} {} (dimension {}), expected {}", s.name, dims[i],
                                 expected[i].second, i, expected[i].first));
@@ -409,6 +414,7 @@ void read_header(hid_t f, TrackGreen& g) {
   g.pulse.half_length_s = read_double_attribute(f, "pulse_half_length_s");
 
   g.x_edges_m = read_vector(f, "x_edges_m");
+  g.load_x_m = read_vector(f, "load_x_m");
   g.x_m = read_vector(f, "x_m");
   g.receiver_distance_m = read_vector(f, "receiver_distance_m");
   g.receiver_z_m = read_vector(f, "receiver_z_m");
@@ -417,7 +423,7 @@ void read_header(hid_t f, TrackGreen& g) {
   // n_t from the velocity dataset, then every series must agree with it.
   g.n_t = 0;
   open_series(f, kSeries[1], g);
-  for (const Series4d& s : kSeries) open_series(f, s, g);
+  for (const Series5d& s : kSeries) open_series(f, s, g);
   std::vector<hsize_t> lag_dims;
   open_dataset(f, "lag_s", 1, lag_dims);
   if (lag_dims[0] != g.n_t)
@@ -477,15 +483,15 @@ TrackGreen read_track_green_header(const std::filesystem::path& file) {
 
 TrackGreen read_track_green(const std::filesystem::path& file) {
   return read(file, [](hid_t f, TrackGreen& g) {
-    const hsize_t n_r = g.n_receivers(), n_x = g.n_x(), n_t = g.n_t;
-    g.data.assign(n_r * n_x * kGreenComponents * n_t, 0.0f);
+    const hsize_t n_c = g.n_classes(), n_r = g.n_receivers(), n_x = g.n_x(), n_t = g.n_t;
+    g.data.assign(n_c * n_r * n_x * kGreenComponents * n_t, 0.0f);
     if (g.data.empty()) return;
-    for (const Series4d& s : kSeries) {
+    for (const Series5d& s : kSeries) {
       const std::string what = fmt::format("reading dataset /{}", s.name);
       Dataset d = open_series(f, s, g);
-      const hsize_t mem_dims[4] = {n_r, n_x, kGreenComponents, n_t};
-      Dataspace mem_space(H5Screate_simple(4, mem_dims, nullptr), what);
-      const hsize_t start[4] = {0, 0, s.first_component, 0}, count[4] = {n_r, n_x, kXyz, n_t};
+      const hsize_t mem_dims[5] = {n_c, n_r, n_x, kGreenComponents, n_t};
+      Dataspace mem_space(H5Screate_simple(5, mem_dims, nullptr), what);
+      const hsize_t start[5] = {0, 0, 0, s.first_component, 0}, count[5] = {n_c, n_r, n_x, kXyz, n_t};
       check(H5Sselect_hyperslab(mem_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), what);
       if (H5Dread(d.get(), H5T_NATIVE_FLOAT, mem_space.get(), H5S_ALL, H5P_DEFAULT, g.data.data()) < 0) {
         H5Eclear2(H5E_DEFAULT);

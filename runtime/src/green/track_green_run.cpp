@@ -18,25 +18,35 @@ TrackGreen run_track_green(const sem::GroundModel& model, const TrackGreenRun& s
   require(spec.duration_s > 0, "--green-duration-s", fmt::format("must be > 0, got {:g}", spec.duration_s));
   require(spec.pulse.half_length_s > 0, "pulse", "not designed (design_pulse)");
   require(!spec.receiver_distance_m.empty(), "--receivers-m", "at least one receiver");
-  // The recording grid: the elements from the edge at x = 0 to the first edge at or beyond x_max.
+  // The recording points: the edges from -x_max to x_max about the edge at x = 0 (rounded out to an edge);
+  // the elements between them must be one lattice (sem::GroundModelSpec::x_lattice_origin_m).
   const double tol = 1e-9 * (g.x_m.back() - g.x_m.front());
-  const auto e0 = std::find_if(g.x_m.begin(), g.x_m.end(), [&](double x) { return std::abs(x) <= tol; });
-  if (e0 == g.x_m.end()) throw std::invalid_argument("run_track_green: the model has no element edge at x = 0");
-  const auto e1 = std::find_if(e0, g.x_m.end(), [&](double x) { return x >= spec.x_max_m - tol; });
-  require(e1 != g.x_m.end(), "--green-x-max-m",
+  const auto it0 = std::find_if(g.x_m.begin(), g.x_m.end(), [&](double x) { return std::abs(x) <= tol; });
+  if (it0 == g.x_m.end()) throw std::invalid_argument("run_track_green: the model has no element edge at x = 0");
+  const auto e0 = std::size_t(it0 - g.x_m.begin());
+  const auto it1 = std::find_if(it0, g.x_m.end(), [&](double x) { return x >= spec.x_max_m - tol; });
+  require(it1 != g.x_m.end(), "--green-x-max-m",
           fmt::format("{:g} m lies beyond the model (x up to {:g} m)", spec.x_max_m, g.x_m.back()));
+  const auto E = std::size_t(it1 - it0);
+  require(e0 >= E, "--green-x-max-m", fmt::format("{:g} m lies beyond the model (x down to {:g} m)", spec.x_max_m, g.x_m.front()));
+  const double h = g.x_m[e0 + 1] - g.x_m[e0];
+  for (std::size_t e = e0 - E; e < e0 + E; ++e)
+    if (std::abs(g.x_m[e + 1] - g.x_m[e] - h) > 1e-9 * h)
+      throw std::invalid_argument("run_track_green: the elements along x between -x_max and x_max are not one lattice");
   TrackGreen out;
-  out.x_edges_m.assign(e0, e1 + 1);
-  out.x_edges_m.front() = 0.0;
-  out.x_m = sem::node_coordinates(out.x_edges_m, box.gll());
   out.order = g.order;
+  const auto N = std::size_t(g.order);
+  for (std::size_t e = 0; e <= E; ++e) out.x_edges_m.push_back(double(e) * h);
+  for (std::size_t i = 0; i <= 2 * E; ++i) out.x_m.push_back((double(i) - double(E)) * h);
+  const std::size_t n_classes = load_classes(g.order);
+  for (std::size_t a = 0; a < n_classes; ++a) out.load_x_m.push_back(0.5 * (box.gll().x[a] + 1) * h);
   out.track_y_m = spec.track_y_m, out.twin_track_y_m = spec.twin_track_y_m, out.patch_length_m = spec.patch_length_m, out.patch_width_m = spec.patch_width_m;
   out.receiver_distance_m = spec.receiver_distance_m;
   out.x_max_m = out.x_edges_m.back(), out.duration_s = spec.duration_s, out.fmax_hz = spec.fmax_hz;
   out.version = ROADVIB_VERSION;
 
-  // The unit load's nodal forces (one newton on each patch), on the road strip when there is one.
-  const double hl = 0.5 * spec.patch_length_m, hw = 0.5 * spec.patch_width_m;
+  // The patches' lateral extents (one newton on each), on the road strip when there is one.
+  const double hw = 0.5 * spec.patch_width_m;
   std::vector<double> centres{spec.track_y_m};
   if (out.paired()) {
     require(std::abs(spec.twin_track_y_m - spec.track_y_m) >= spec.patch_width_m, "wheel track",
@@ -44,15 +54,11 @@ TrackGreen run_track_green(const sem::GroundModel& model, const TrackGreenRun& s
                         spec.twin_track_y_m, spec.track_y_m, spec.patch_width_m));
     centres.push_back(spec.twin_track_y_m);
   }
-  std::vector<std::pair<std::size_t, double>> unit;
-  for (double yc : centres) {
-    const double y0 = yc - hw, y1 = yc + hw;
+  for (double yc : centres)
     if (model.road_y_max_m > model.road_y_min_m)
-      require(y0 >= model.road_y_min_m - 1e-9 && y1 <= model.road_y_max_m + 1e-9, "wheel track",
-              fmt::format("the patch at y = {:g}..{:g} m leaves the road strip y = {:g}..{:g} m", y0, y1,
+      require(yc - hw >= model.road_y_min_m - 1e-9 && yc + hw <= model.road_y_max_m + 1e-9, "wheel track",
+              fmt::format("the patch at y = {:g}..{:g} m leaves the road strip y = {:g}..{:g} m", yc - hw, yc + hw,
                           model.road_y_min_m, model.road_y_max_m));
-    sem::add_patch_forces(box, spec.load_x_m - hl, spec.load_x_m + hl, y0, y1, 1.0, unit);
-  }
 
   // Sampling: block means of k steps, dt_G = k dt; the pulse's centre on a block start, lag0 blocks in.
   sem::GroundRunCase rc = spec.run;
@@ -80,30 +86,48 @@ TrackGreen run_track_green(const sem::GroundModel& model, const TrackGreenRun& s
                                                       spec.twin_track_y_m)
                                         : fmt::format("the track y = {:g} m", spec.track_y_m);
   log << fmt::format("Green's functions of {}: band-limited impulse (flat within {:g} to {:g} Hz, "
-                     "stop from {:g} Hz, {:g} s long) at x = 0, recorded at {} points along x = 0..{:g} m on {} "
-                     "receiver lines, {:g} s after its centre, sampled every {:g} s\n",
-                     what, spec.pulse.ripple, spec.pulse.f_pass_hz, spec.pulse.f_stop_hz,
-                     2 * spec.pulse.half_length_s, out.x_m.size(), out.x_max_m, spec.receiver_distance_m.size(),
-                     spec.duration_s, dt_g);
-  const auto res = sem::run_ground_loaded(
-      model,
-      [&](double t, std::vector<std::pair<std::size_t, double>>& f) {
-        const double p = pulse_value(spec.pulse, t - t_centre) / area;
-        if (p == 0) return;
-        for (const auto& [dof, v] : unit) f.emplace_back(dof, p * v);
-      },
-      rc, log);
-  const auto& rec = res.recorder;
-  require(rec.t_s().size() >= out.n_t, "run_track_green", "fewer samples than planned");
+                     "stop from {:g} Hz, {:g} s long) on the nodes of {} load classes (x = {:.3f}..{:.3f} m in an "
+                     "element of {:.3f} m), recorded at {} element edges along x = -{:g}..{:g} m on {} receiver lines, "
+                     "{:g} s after its centre, sampled every {:g} s\n",
+                     what, spec.pulse.ripple, spec.pulse.f_pass_hz, spec.pulse.f_stop_hz, 2 * spec.pulse.half_length_s,
+                     n_classes, out.load_x_m.front(), out.load_x_m.back(), h, out.x_m.size(), out.x_max_m,
+                     out.x_max_m, spec.receiver_distance_m.size(), spec.duration_s, dt_g);
   const std::size_t nx = out.x_m.size(), nr = out.n_receivers();
-  out.data.assign(nr * nx * kGreenComponents * out.n_t, 0.0f);
-  for (std::size_t r = 0; r < nr; ++r)
-    for (std::size_t i = 0; i < nx; ++i)
-      for (std::size_t c = 0; c < kGreenComponents; ++c) {
-        const auto& s = rec.series(r * nx + i, int(c));
-        float* dst = out.series(r, i, c);
-        for (std::size_t q = 0; q < out.n_t; ++q) dst[q] = float(s[q]);
-      }
+  out.data.assign(n_classes * nr * nx * kGreenComponents * out.n_t, 0.0f);
+  std::vector<sem::CheckpointPolicy> finished;
+  for (std::size_t a = 0; a < n_classes; ++a) {
+    // One unit line load (the patches' lateral shape) on the surface nodes of class a at x = load_x_m[a].
+    std::vector<std::pair<std::size_t, double>> unit;
+    for (double yc : centres) sem::add_node_line_forces(box, e0 * N + a, yc - hw, yc + hw, 1.0, unit);
+    sem::GroundRunCase run = rc;
+    if (spec.run.checkpoint.enabled()) {
+      // One checkpoint per class, each kept to the end of the last class (a resume skips the finished ones).
+      const auto& f = spec.run.checkpoint.file;
+      run.checkpoint.file = f.parent_path() / fmt::format("{}-class{}{}", f.stem().string(), a, f.extension().string());
+      run.checkpoint.key += fmt::format("load_class = {}\n", a);
+      run.checkpoint.keep_final = true;
+      finished.push_back(run.checkpoint);
+    }
+    run.label = fmt::format("{} (load class {}/{})", spec.run.label, a + 1, n_classes);
+    const auto res = sem::run_ground_loaded(
+        model,
+        [&](double t, std::vector<std::pair<std::size_t, double>>& f) {
+          const double p = pulse_value(spec.pulse, t - t_centre) / area;
+          if (p == 0) return;
+          for (const auto& [dof, v] : unit) f.emplace_back(dof, p * v);
+        },
+        run, log);
+    const auto& rec = res.recorder;
+    require(rec.t_s().size() >= out.n_t, "run_track_green", "fewer samples than planned");
+    for (std::size_t r = 0; r < nr; ++r)
+      for (std::size_t i = 0; i < nx; ++i)
+        for (std::size_t c = 0; c < kGreenComponents; ++c) {
+          const auto& s = rec.series(r * nx + i, int(c));
+          float* dst = out.series(a, r, i, c);
+          for (std::size_t q = 0; q < out.n_t; ++q) dst[q] = float(s[q]);
+        }
+  }
+  for (const auto& p : finished) sem::remove_checkpoint(p);
   return out;
 }
 

@@ -48,7 +48,18 @@ GroundModel build_ground_model(const GroundModelSpec& s, const HaloFactory& make
           "absorbing_layer_m", fmt::format("the absorbing layer ({:g} m) must be thinner than half the box", al));
   require(ag >= 1 && s.absorbing_amplitude > 0 && s.absorbing_amplitude < 1, "absorbing_layer_m",
           "the layer's growth must be >= 1 and its amplitude in (0, 1)");
-  g.x_m = partition(s.x_min_m, s.x_max_m, hxy, xb, al, al, ag);
+  double x_lo = s.x_min_m, x_hi = s.x_max_m;
+  if (std::isfinite(s.x_lattice_origin_m)) {
+    // The lattice: whole elements of size hxy from the origin out to the absorbing layers' inner faces, at
+    // least one on either side.
+    const double o = s.x_lattice_origin_m, a = x_lo + al, b = x_hi - al, tol = 1e-9 * (b - a);
+    require(o >= a - tol && o <= b + tol, "x_lattice_origin_m",
+            fmt::format("{:g} m must lie inside the box's inner x range {:g}..{:g} m", o, a, b));
+    x_lo = o - std::max(1.0, std::ceil((o - a) / hxy - 1e-9)) * hxy - al;
+    x_hi = o + std::max(1.0, std::ceil((b - o) / hxy - 1e-9)) * hxy + al;
+    xb = {o};
+  }
+  g.x_m = partition(x_lo, x_hi, hxy, xb, al, al, ag);
   g.y_m = partition(s.y_min_m, s.y_max_m, hxy, yb, al, al, ag);
   // z: soil layers bottom-up, each with its own element size, then the road's element groups.
   std::vector<double> z{-s.depth_m};

@@ -279,4 +279,29 @@ void add_patch_forces(const ElasticBox& box, double x0, double x1, double y0, do
   add_patch_forces(load_grid(box), box.gll(), gx, gw, x0, x1, y0, y1, F, out);
 }
 
+std::vector<std::pair<std::size_t, double>> axis_load_weights(const std::vector<double>& edges, const Gll& gll,
+                                                              double a, double b) {
+  if (!(b > a)) throw std::invalid_argument("axis_load_weights: empty interval");
+  std::vector<double> gx, gw;
+  gauss_legendre((gll.order + 2) / 2, gx, gw);
+  const auto n = std::size_t(gll.order);
+  std::vector<std::pair<std::size_t, double>> out;
+  for (const auto& [e, I] : axis_integrals(edges, gll, gx, gw, a, b))
+    for (std::size_t k = 0; k <= n; ++k) out.emplace_back(e * n + k, I[k] / (b - a));
+  return out;
+}
+
+void add_node_line_forces(const ElasticBox& box, std::size_t ix, double y0, double y1, double F,
+                          std::vector<std::pair<std::size_t, double>>& out) {
+  const BoxGrid& g = load_grid(box);
+  if (ix >= g.nxn()) throw std::invalid_argument("add_node_line_forces: x node outside the box");
+  const double tol = 1e-9 * (g.y_m.back() - g.y_m.front());
+  if (!(y1 > y0) || y0 < g.y_m.front() - tol || y1 > g.y_m.back() + tol)
+    throw InputError("contact patch", fmt::format("y = {:g}..{:g} m lies outside the box (y = {:g}..{:g} m)", y0, y1,
+                                                  g.y_m.front(), g.y_m.back()));
+  const std::size_t iz = g.nzn() - 1;
+  for (const auto& [iy, w] : axis_load_weights(g.y_m, box.gll(), y0, y1))
+    out.emplace_back(ElasticBox::dof(g.node(ix, iy, iz), 2), -F * w);
+}
+
 }  // namespace roadvib::sem

@@ -1,16 +1,18 @@
 // Receiver histories of moving wheel loads from stored Green's functions (green/track_green.hpp): for a
 // road and soil invariant along x, u(x_r, y_r, t) = sum over wheels of the integral of
 // G(x_r - x_w(tau), y_r; track of w; t - tau) F_w(tau) d tau (the moving-load model of Lombaert and Degrande,
-// in the time domain). The integral is a sum over the stored sampling dt_G; along x, G is interpolated with
-// the elements' Lagrange basis, and G(-x) is G(x) with the x components' sign changed. Per track and GLL
-// node k the loads become one sequence a_k(tau) = sum_w F_w l_k(|xi_w|) dt_G (and its signed twin for the x
-// components), so that u = sum_k a_k * G_k: one FFT convolution per node, summed in the frequency domain
-// (FFTW). The result equals the moving-load run of the same model with its forces filtered by the pulse's
-// spectrum (green/pulse.hpp), sampled as receivers.csv is (block means of the run's steps). The pulse is
-// centred on zero lag, so the forces are read up to its half-length past the window's end (from the file,
-// or its last values held): the end of the window is not an end of the load. A paired entry's sequences
-// are those of the wheels on its first track, once: they must equal those on its twin (to 1e-12), else an
-// InputError("--forces").
+// in the time domain). The integral is a sum over the stored sampling dt_G. Along x each wheel's tyre patch
+// becomes its consistent nodal loads on the moving-load run's lattice (receiver line on an element edge,
+// sem::axis_load_weights), and each node's response is the stored series of its load class at its offset
+// from the receiver (a class above N/2: the mirror image, x components' sign changed). Per track and stored
+// series the loads become one sequence a(tau) = sum_w F_w w_node(x_w) dt_G (and its signed twin for the x
+// components), so that u = sum a * G: one FFT convolution per series, summed in the frequency domain (FFTW).
+// The result is the moving-load run of the same model, receivers on the lattice's edges, with its forces
+// filtered by the pulse's spectrum (green/pulse.hpp), sampled as receivers.csv is (block means of the run's
+// steps). The pulse is centred on zero lag, so the forces are read up to its half-length past the window's
+// end (from the file, or its last values held): the end of the window is not an end of the load. A paired
+// entry's sequences are those of the wheels on its first track, once: they must equal those on its twin (to
+// 1e-12), else an InputError("--forces").
 #pragma once
 
 #include <string>
@@ -48,8 +50,8 @@ std::vector<std::size_t> assign_tracks(const sem::WheelForces& forces, const std
 /// file does not cover the run or a wheel comes farther than the stored x_max from the receiver line.
 Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelForces& forces, const ConvolutionCase& c);
 
-/// What convolve(tracks, forces, c) will take, s, for the entries `tracks` of `n_receivers` receivers on the recording grid
-/// of the elements `x_edges_m` (0 to x_max) of order `order`, sampled every k = `steps_per_sample` steps of
+/// What convolve(tracks, forces, c) will take, s, for the entries `tracks` of `n_receivers` receivers on the lattice
+/// `x_edges_m` (its edges from 0 to x_max) of order `order`, sampled every k = `steps_per_sample` steps of
 /// `step_dt_s` over `duration_s` after the pulse's centre (its half-length `half_length_s` before it), as
 /// run_track_green records them: convolve itself, timed on stand-ins of the tracks (zero series of that
 /// grid and sampling) with two receivers, scaled to n_receivers.

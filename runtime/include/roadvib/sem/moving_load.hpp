@@ -59,6 +59,17 @@ struct WheelPatch {
 void add_patch_forces(const ElasticBox& box, double x0_m, double x1_m, double y0_m, double y1_m, double F_N,
                       std::vector<std::pair<std::size_t, double>>& out);
 
+/// The consistent nodal loads, along one axis of elements `edges` of order gll.order, of a unit force spread
+/// evenly over [a, b] (clipped to the elements): (node index e N + k, weight) per element overlapped, by the
+/// rule add_patch_forces uses (a node shared by two elements appears once per element); the weights sum to 1.
+std::vector<std::pair<std::size_t, double>> axis_load_weights(const std::vector<double>& edges, const Gll& gll,
+                                                              double a, double b);
+
+/// add_patch_forces with the patch's x extent shrunk to the surface nodes at x node index ix: force F_N spread
+/// over [y0, y1] (its consistent nodal loads across y) on that line of nodes, downward.
+void add_node_line_forces(const ElasticBox& box, std::size_t ix, double y0_m, double y1_m, double F_N,
+                          std::vector<std::pair<std::size_t, double>>& out);
+
 class MovingTyreLoads {
  public:
   /// Checks the options and the y position of every wheel whose y is constant in time against the road
