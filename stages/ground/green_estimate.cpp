@@ -24,7 +24,7 @@ Estimate green_estimate(const std::vector<double>& x_edges_m, int order, double 
                         std::size_t n_samples) {
   Estimate e;
   // The stored series: per load class, receiver and recorded edge (-x_max..x_max), nine components.
-  const std::size_t n_x = 2 * (x_edges_m.size() - 1) + 1, n_classes = green::load_classes(order);
+  const std::size_t n_x = green::recorded_edges(x_edges_m.size() - 1), n_classes = green::load_classes(order);
   const double track_bytes = double(n_classes * n_x * n_receivers * green::kGreenComponents * n_samples) * sizeof(float);
   const std::size_t n_tracks = tracks.size();
   constexpr double MB = 1024.0 * 1024.0;

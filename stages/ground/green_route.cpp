@@ -158,7 +158,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   sem::GroundModelSpec ms = s.model;
   const double layer = ms.absorbing_layer_m;
   ms.x_min_m = -(x_max + s.border.margin_m + layer), ms.x_max_m = x_max + s.border.margin_m + layer;
-  ms.x_breaks_m.clear(), ms.x_lattice_origin_m = 0.0;
+  ms.x_lattice_origin_m = 0.0;
   auto model = sem::build_ground_model(ms);
   const bool springs = s.load_part == sem::LoadPart::total && c.springs;
   if (springs) model.box.set_boundary_springs({0.0, 0.0, 0.0});
@@ -212,7 +212,7 @@ void run_green_route(const GroundCase& c, const GroundSetup& s, const fs::path& 
   const auto& xe = model.box.grid().x_m;
   const auto i0 = std::size_t(std::lower_bound(xe.begin(), xe.end(), -1e-9) - xe.begin());
   const auto i1 = std::size_t(std::lower_bound(xe.begin(), xe.end(), x_max - 1e-9) - xe.begin());
-  const std::size_t n_x = 2 * (i1 - i0) + 1;  // the recorded edges, -x_max..x_max
+  const std::size_t n_x = green::recorded_edges(i1 - i0);
   const std::size_t n_classes = green::load_classes(c.order);
   const auto n_samples = std::size_t(std::ceil((duration + 2 * pulse.half_length_s) / (double(k) * dt))) + 2;
 

@@ -272,7 +272,7 @@ GroundSetup prepare_ground(const GroundCase& c) {
   ms.depth_m = c.depth + layer, ms.order = c.order, ms.fmax_hz = c.fmax, ms.points_per_wavelength = c.ppw, ms.size_m = c.size;
   // Along x a lattice of equal elements with an edge at the receiver line: the receivers sit on element edges,
   // and the Green's-function route's impulse runs (on the same lattice about the load) are this model shifted.
-  ms.x_breaks_m = {c.receiver_x}, ms.x_lattice_origin_m = c.receiver_x;
+  ms.x_lattice_origin_m = c.receiver_x;
   s.damping_cutoff_hz = c.damping == "kelvin-voigt" ? 0.0 : (c.cutoff > 0 ? c.cutoff : 8 * c.fmax);
   s.wheels = wheels_text(forces, wheel_y);
   // Plausibility, before any work: the forces, the wheels' speed, the receivers in the box.

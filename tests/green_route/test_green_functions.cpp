@@ -3,8 +3,8 @@
 // and in the stored functions of the load on an element edge; a standing load convolved with them equals
 // the same model stepped under it. (Loads inside elements: the patch's split into node line loads is
 // test_patch_forces', the convolution's class and mirror bookkeeping test_convolution_lattice's; this small
-// box's borders break its invariance under a shift by one 10.8 m element by up to 4 % in v_x, so it is no
-// reference for them: the full-size comparison is bench_green's.)
+// box's borders break its invariance under a shift by one of its 10.8 m elements, so it is no reference for
+// them: the full-size comparison is bench_green's.)
 #include "green_cases.hpp"
 
 #include <sstream>
@@ -77,24 +77,14 @@ TEST(GreenFunctions, VerticalResponseIsEvenInXAndTheAlongXComponentOdd) {
   }
 }
 
-namespace {
-
-/// The Green's functions of the track y = 1 m (receivers 2, 8, 14 m), then the same model stepped directly
-/// under wheels standing on that track at `x_m` with force histories (a 2 Hz and a 5 Hz burst each, switched
-/// on by the ramp): the convolution must give the run's receivers in the band below f_max / 2. This checks
-/// the pulse's unit area, the lag bookkeeping, the block means, the ramp and the patch's nodal loads on the
-/// lattice. The viscous-spring boundary, as the stage sets it for a sustained load (dashpots alone would let
-/// the weight drive the model at a constant velocity); the functions last longer than the run, so that no
-/// tail is cut.
-struct StandingLoads {
-  std::vector<double> x_m;     ///< the wheels' x on the track y = 1 m
-  double static_N = 0;         ///< each wheel's sustained weight (ramped on)
-  double f_hz[2] = {2, 5};     ///< each wheel's two bursts
-  double band_over_fmax = 0.5; ///< the comparison's band
-};
-
-void expect_standing_loads_convolved(const StandingLoads& L, const char* what) {
-  const auto& x_m = L.x_m;
+TEST(GreenFunctions, ConvolvedStandingLoadEqualsTheRunInTheSameModel) {
+  // One model: the Green's functions of the track y = 1 m, then the same model stepped directly under a
+  // wheel standing at x = 0 on that track with a force history (a 2 Hz and a 5 Hz burst, switched on by the
+  // ramp). The convolution must give the run's receivers in the band below f_max / 2: this checks the pulse's
+  // unit area, the lag bookkeeping, the block means, the ramp and the patch's nodal loads on the lattice.
+  // The viscous-spring boundary, as the stage sets it for a sustained load (dashpots alone would let the
+  // weight drive the model at a constant velocity); the functions last longer than the run, so that no tail
+  // is cut.
   auto model = symmetric_model(6, true);
   model.box.set_boundary_springs({0.0, 0.0, 0.0});
   const auto steps = sem::plan_ground_steps(model, 0, true, 64);
@@ -115,37 +105,31 @@ void expect_standing_loads_convolved(const StandingLoads& L, const char* what) {
       for (std::size_t q = 0; q < g.n_t; ++q) num += (a[q] - sign * b[q]) * (a[q] - sign * b[q]), den += a[q] * a[q];
       EXPECT_LT(std::sqrt(num / den), 1e-5) << "class 0, x = +-" << g.x_m[E + i] << " m, component " << comp;
     }
-  auto force = [&L](std::size_t w, double t) {
-    const double k = 1.0 + 0.3 * double(w);
-    return k * (2e4 * std::exp(-2 * t) * std::sin(2 * M_PI * L.f_hz[0] * t + double(w)) +
-                8e3 * std::exp(-3 * t) * std::sin(2 * M_PI * L.f_hz[1] * t) + L.static_N);
+  auto force = [](double t) {
+    return 2e4 * std::exp(-2 * t) * std::sin(2 * M_PI * 2 * t) + 8e3 * std::exp(-3 * t) * std::sin(2 * M_PI * 5 * t) + 3e4;
   };
   sem::WheelForces f;
-  f.source = "standing wheels", f.per_wheel = true;
-  for (std::size_t j = 0; j < x_m.size(); ++j) {
-    sem::WheelForceHistory w;
-    for (int i = 0; i <= 2500; ++i) {
-      const double t = 1e-3 * i;
-      if (j == 0) f.t_s.push_back(t);
-      w.x_m.push_back(x_m[j]), w.y_m.push_back(1), w.F_N.push_back(force(j, t));
-      w.F_static_N.push_back(L.static_N), w.F_dynamic_N.push_back(force(j, t) - L.static_N);
-    }
-    f.wheels.push_back(w);
+  f.source = "standing wheel", f.per_wheel = true;
+  sem::WheelForceHistory w;
+  for (int i = 0; i <= 2500; ++i) {
+    const double t = 1e-3 * i;
+    f.t_s.push_back(t), w.x_m.push_back(0), w.y_m.push_back(1), w.F_N.push_back(force(t));
+    w.F_static_N.push_back(3e4), w.F_dynamic_N.push_back(force(t) - 3e4);
   }
+  f.wheels = {w};
   green::ConvolutionCase cc;
   cc.t_begin_s = 0, cc.duration_s = 2.4, cc.ramp_s = 0.5, cc.receiver_names = {"d2m", "d8m", "d14m"};
   const Table conv = green::convolve({&g}, f, cc);
-  // The same model stepped under the standing wheels.
-  std::vector<std::vector<std::pair<std::size_t, double>>> unit(x_m.size());
-  for (std::size_t j = 0; j < x_m.size(); ++j) sem::add_patch_forces(model.box, x_m[j] - 0.1, x_m[j] + 0.1, 1 - 0.125, 1 + 0.125, 1.0, unit[j]);
+  // The same model stepped under the standing wheel.
+  std::vector<std::pair<std::size_t, double>> unit;
+  sem::add_patch_forces(model.box, -0.1, 0.1, 1 - 0.125, 1 + 0.125, 1.0, unit);
   sem::GroundRunCase rc;
   rc.steps = steps, rc.dt_s = steps.dt_s, rc.duration_s = 2.4, rc.ramp_s = 0.5, rc.progress = false;
   rc.record_block = int(std::lround(g.dt_s / steps.dt_s));
   for (double d : spec.receiver_distance_m) rc.receivers.push_back({fmt::format("d{:g}m", d), {0, -d, model.surface_z_m(-d)}});
   const auto res = sem::run_ground_loaded(
       model, [&](double t, std::vector<std::pair<std::size_t, double>>& out) {
-        for (std::size_t j = 0; j < x_m.size(); ++j)
-          for (const auto& [d, v] : unit[j]) out.emplace_back(d, force(j, t) * v);
+        for (const auto& [d, v] : unit) out.emplace_back(d, force(t) * v);
       },
       rc, log);
   const Table direct = res.recorder.table();
@@ -153,28 +137,17 @@ void expect_standing_loads_convolved(const StandingLoads& L, const char* what) {
   for (std::size_t i = 0; i < column(direct, "t_s").size(); i += 100)
     EXPECT_NEAR(column(conv, "t_s")[i], column(direct, "t_s")[i], 1e-9);
   // Below f_pass / 2, where both the pulse (ripple 0.1 %) and the comparison's low-pass are flat; what is
-  // left is the first arrivals' onset, filtered by the pulse in one and not the other.
-  const bool centred = x_m.size() == 1 && x_m[0] == 0;  // u_x is zero on the line x = 0 by symmetry
-  const auto cmp = compare_band(conv, direct, {"d2m", "d8m", "d14m"}, 8, L.band_over_fmax);
-  std::printf("%s, same model: relative L2 vx %.4f %%, vy %.4f %%, vz %.4f %%, PPV_z %.4f %%\n", what,
-              100 * cmp.l2_component[0], 100 * cmp.l2_component[1], 100 * cmp.l2_component[2], 100 * cmp.ppv_z);
+  // left (0.5 % at 8 m in v_y) is the first arrivals' onset, filtered by the pulse in one and not the other.
+  // u_x is zero on the line x = 0 by symmetry in both (the box is symmetric about it): vy and vz are held.
+  const auto cmp = compare_band(conv, direct, {"d2m", "d8m", "d14m"}, 8, 0.5);
+  std::printf("standing load, same model: relative L2 vy %.4f %%, vz %.4f %%, PPV_z %.4f %%\n", 100 * cmp.l2_component[1],
+              100 * cmp.l2_component[2], 100 * cmp.ppv_z);
   for (const char* r : {"d2m", "d8m", "d14m"}) {
-    const auto one = compare_band(conv, direct, {r}, 8, L.band_over_fmax);
-    std::printf("  %s: vx %.4f %%, vy %.4f %%, vz %.4f %%, all %.4f %%\n", r, 100 * one.l2_component[0], 100 * one.l2_component[1],
-                100 * one.l2_component[2], 100 * one.l2);
+    const auto one = compare_band(conv, direct, {r}, 8, 0.5);
+    std::printf("  %s: vx %.4f %%, vy %.4f %%, vz %.4f %%\n", r, 100 * one.l2_component[0], 100 * one.l2_component[1],
+                100 * one.l2_component[2]);
   }
-  if (!centred) {
-    EXPECT_LT(cmp.l2_component[0], 0.005) << what;
-  }
-  EXPECT_LT(cmp.l2_component[1], 0.005) << what;
-  EXPECT_LT(cmp.l2_component[2], 0.005) << what;
-  EXPECT_LT(cmp.ppv_z, 0.001) << what;
-}
-
-}  // namespace
-
-TEST(GreenFunctions, ConvolvedStandingLoadEqualsTheRunInTheSameModel) {
-  StandingLoads L;
-  L.x_m = {0.0}, L.static_N = 3e4;
-  expect_standing_loads_convolved(L, "standing load on an element edge");
+  EXPECT_LT(cmp.l2_component[1], 0.005);
+  EXPECT_LT(cmp.l2_component[2], 0.005);
+  EXPECT_LT(cmp.ppv_z, 0.001);
 }

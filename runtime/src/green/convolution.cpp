@@ -12,7 +12,6 @@
 #include "roadvib/common/error.hpp"
 #include "roadvib/common/estimate.hpp"
 #include "roadvib/common/progress.hpp"
-#include "roadvib/sem/box_grid.hpp"
 #include "roadvib/sem/gll.hpp"
 
 namespace roadvib::green {
@@ -165,11 +164,11 @@ Table convolve(const std::vector<const TrackGreen*>& tracks, const sem::WheelFor
   for (std::size_t tr = 0; tr < tracks.size(); ++tr) {
     const TrackGreen& g = *tracks[tr];
     const std::size_t E = g.x_edges_m.size() - 1, nx = g.n_x(), nc = g.n_classes();
-    const double h = g.element_m(), hl = 0.5 * g.patch_length_m;
+    const double hl = 0.5 * g.patch_length_m;
     const auto NE = long(N * E);
-    // The moving-load run's lattice about the receiver line (an element edge), from -x_max to x_max.
-    std::vector<double> lattice(2 * E + 1);
-    for (std::size_t e = 0; e <= 2 * E; ++e) lattice[e] = (double(e) - double(E)) * h;
+    // The moving-load run's lattice about the receiver line (an element edge), from -x_max to x_max: the
+    // recorded edges, offsets from the receiver.
+    const std::vector<double>& lattice = g.x_m;
     // Per side of a pair (one side for a single track): the load sequences of the wheels on it, per stored
     // series (class a, point i).
     std::vector<std::vector<double>> sides_even[2] = {std::vector<std::vector<double>>(nc * nx), std::vector<std::vector<double>>(nc * nx)};
@@ -286,14 +285,11 @@ double convolution_seconds(const std::vector<double>& x_edges_m, int order, doub
   if (n_receivers == 0 || places.empty()) return 0;
   // Stand-ins of the tracks: run_track_green's grid and sampling, zero series.
   TrackGreen g;
-  g.order = order, g.x_edges_m = x_edges_m;
-  const std::size_t E = x_edges_m.size() - 1;
+  g.order = order;
   const double h = x_edges_m[1] - x_edges_m[0];
-  for (std::size_t i = 0; i <= 2 * E; ++i) g.x_m.push_back((double(i) - double(E)) * h);
-  const sem::Gll gll = sem::make_gll(order);
-  for (std::size_t a = 0; a < load_classes(order); ++a) g.load_x_m.push_back(0.5 * (gll.x[a] + 1) * h);
+  set_lattice(g, h, x_edges_m.size() - 1, sem::make_gll(order).x);
   g.patch_length_m = 0.1 * h;  // a stand-in: the work hardly depends on the patch's length
-  g.x_max_m = x_edges_m.back(), g.step_dt_s = step_dt_s, g.dt_s = double(steps_per_sample) * step_dt_s;
+  g.step_dt_s = step_dt_s, g.dt_s = double(steps_per_sample) * step_dt_s;
   g.lag0 = std::size_t(std::ceil(half_length_s / g.dt_s - 1e-9));
   g.n_t = g.lag0 + std::size_t(std::ceil(duration_s / g.dt_s - 1e-9)) + 1;
   // Two receivers each (the work grows with the receivers; the loads' part is small beside it).

@@ -134,7 +134,7 @@ std::string grid_problem(const TrackGreen& g) {
   if (g.order < 1) return fmt::format("order is {}, expected a positive element order", g.order);
   if (g.x_edges_m.size() < 2)
     return fmt::format("x_edges_m has {} values, expected at least 2 (one element)", g.x_edges_m.size());
-  const std::size_t n_x = 2 * (g.x_edges_m.size() - 1) + 1;
+  const std::size_t n_x = recorded_edges(g.x_edges_m.size() - 1);
   if (g.x_m.size() != n_x)
     return fmt::format("x_m has {} values, expected {} (2 (x_edges_m {} - 1) + 1)", g.x_m.size(), n_x, g.x_edges_m.size());
   if (g.load_x_m.size() != load_classes(g.order))

@@ -36,13 +36,11 @@ TrackGreen run_track_green(const sem::GroundModel& model, const TrackGreenRun& s
   TrackGreen out;
   out.order = g.order;
   const auto N = std::size_t(g.order);
-  for (std::size_t e = 0; e <= E; ++e) out.x_edges_m.push_back(double(e) * h);
-  for (std::size_t i = 0; i <= 2 * E; ++i) out.x_m.push_back((double(i) - double(E)) * h);
-  const std::size_t n_classes = load_classes(g.order);
-  for (std::size_t a = 0; a < n_classes; ++a) out.load_x_m.push_back(0.5 * (box.gll().x[a] + 1) * h);
+  set_lattice(out, h, E, box.gll().x);
+  const std::size_t n_classes = out.n_classes();
   out.track_y_m = spec.track_y_m, out.twin_track_y_m = spec.twin_track_y_m, out.patch_length_m = spec.patch_length_m, out.patch_width_m = spec.patch_width_m;
   out.receiver_distance_m = spec.receiver_distance_m;
-  out.x_max_m = out.x_edges_m.back(), out.duration_s = spec.duration_s, out.fmax_hz = spec.fmax_hz;
+  out.duration_s = spec.duration_s, out.fmax_hz = spec.fmax_hz;
   out.version = ROADVIB_VERSION;
 
   // The patches' lateral extents (one newton on each), on the road strip when there is one.

@@ -43,6 +43,9 @@ inline constexpr std::size_t kGreenComponents = 9;
 /// Load classes stored for elements of order N: a = 0..N/2 (the others are their mirror images).
 inline std::size_t load_classes(int order) { return std::size_t(order) / 2 + 1; }
 
+/// Recording points of functions reaching n_elements lattice elements from the load: the edges -x_max..x_max.
+inline std::size_t recorded_edges(std::size_t n_elements) { return 2 * n_elements + 1; }
+
 struct TrackGreen {
   std::string key_text;      ///< canonical text of everything the functions depend on (green/green_key.hpp)
   std::string key_hash;      ///< 16 hex digits of the FNV-1a 64-bit hash of key_text: names the cache entry
@@ -78,5 +81,15 @@ struct TrackGreen {
   const float* series(std::size_t a, std::size_t r, std::size_t i, std::size_t c) const { return data.data() + offset(a, r, i, c); }
   float* series(std::size_t a, std::size_t r, std::size_t i, std::size_t c) { return data.data() + offset(a, r, i, c); }
 };
+
+/// Sets g's lattice along x: n_elements elements of h from the load (x_edges_m, x_max_m), the recorded edges
+/// (x_m) and the load classes' nodes (load_x_m) from the GLL points gll_x on [-1, 1] of g.order.
+inline void set_lattice(TrackGreen& g, double h, std::size_t n_elements, const std::vector<double>& gll_x) {
+  g.x_edges_m.clear(), g.x_m.clear(), g.load_x_m.clear();
+  for (std::size_t e = 0; e <= n_elements; ++e) g.x_edges_m.push_back(double(e) * h);
+  for (std::size_t i = 0; i < recorded_edges(n_elements); ++i) g.x_m.push_back((double(i) - double(n_elements)) * h);
+  for (std::size_t a = 0; a < load_classes(g.order); ++a) g.load_x_m.push_back(0.5 * (gll_x[a] + 1) * h);
+  g.x_max_m = g.x_edges_m.back();
+}
 
 }  // namespace roadvib::green

@@ -38,8 +38,8 @@ struct GroundModelSpec {
   /// long, with an edge at this x (a lattice); the inner range grows outward to whole elements, at least one
   /// on either side of the origin (the box's x extents move out by less than one element each, or by one
   /// where the origin lies on the inner range's end). Two models on the same lattice are then one discrete
-  /// model shifted along x, which the Green's functions of an x-invariant road rely on. NaN: x_min..x_max
-  /// split evenly between the breaks.
+  /// model shifted along x, which the Green's functions of an x-invariant road rely on; x_breaks_m is then
+  /// not used. NaN: x_min..x_max split evenly between the breaks.
   double x_lattice_origin_m = std::numeric_limits<double>::quiet_NaN();
   /// Absorbing layer (ElasticBox::add_absorbing_layer) inside the box's x, y faces and its bottom, of this
   /// thickness (0: none), with elements growing to absorbing_growth times their inner size. The box's
